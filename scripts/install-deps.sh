@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian packages twofacets needs, only those missing; safe to run repeatedly.
+# Usage: scripts/install-deps.sh [build|report]
+#   build  (default) compiler, CMake and the C++ libraries; enough for the tests
+#   report build plus gnuplot, pdflatex and pdftotext for the generated report
+set -euo pipefail
+profile=${1:-build}
+pkgs=(build-essential cmake pkg-config git
+      libeigen3-dev libboost-dev libarmadillo-dev
+      libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
+      libcli11-dev libtoml11-dev nlohmann-json3-dev libpcg-cpp-dev)
+case $profile in
+  build) ;;
+  report) pkgs+=(gnuplot-nox texlive-latex-base texlive-latex-recommended
+                 texlive-latex-extra texlive-fonts-recommended poppler-utils) ;;
+  *) echo "install-deps.sh: unknown profile '$profile' (build|report)" >&2; exit 2 ;;
+esac
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps.sh: missing packages: ${missing[*]}; run as root or install them" >&2
+  exit 1
+fi
+echo "install-deps.sh: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

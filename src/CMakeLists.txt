@@ -1,0 +1,22 @@
+# twofacets::core, the library: everything the command line does is callable from here.
+add_library(twofacets_core
+  maze/maze.cpp maze/optimal.cpp maze/constraints.cpp
+  env/environment.cpp
+  explore/boltzmann.cpp explore/recency.cpp
+  detect/statistics.cpp detect/detector.cpp
+  config/settings.cpp config/params.cpp config/spec.cpp
+  run/runner.cpp run/sweep.cpp run/output.cpp)
+add_library(twofacets::core ALIAS twofacets_core)
+add_dependencies(twofacets_core twofacets_version_info)
+target_compile_features(twofacets_core PUBLIC cxx_std_20)
+target_include_directories(twofacets_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+target_compile_definitions(twofacets_core PRIVATE TWOFACETS_DEFAULT_SPEC_DIR="${PROJECT_SOURCE_DIR}/spec")
+target_link_libraries(twofacets_core
+  PUBLIC twofacets::pcg toml11::toml11 Boost::headers Eigen3::Eigen
+  PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads twofacets::warnings)
+
+add_executable(twofacets cli/main.cpp cli/run_command.cpp cli/maze_command.cpp)
+target_link_libraries(twofacets PRIVATE twofacets::core CLI11::CLI11 twofacets::warnings)
+set_target_properties(twofacets PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

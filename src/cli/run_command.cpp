@@ -1,0 +1,61 @@
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "cli/commands.hpp"
+#include "config/spec.hpp"
+#include "core/error.hpp"
+#include "run/output.hpp"
+#include "run/sweep.hpp"
+
+namespace twofacets::cli {
+
+namespace {
+struct RunOptions {
+  std::string scenario, agent, seeds = "0-0", out = ".", spec;
+  std::vector<std::string> sets;
+  int threads = 0;
+};
+}  // namespace
+
+Action addRun(CLI::App& app, const std::vector<std::string>& argv) {
+  auto o = std::make_shared<RunOptions>();
+  auto* cmd = app.add_subcommand("run", "Run seeds of one agent on one scenario; write epochs.csv and manifest.json");
+  cmd->add_option("--scenario", o->scenario, "Scenario name in spec/scenarios (S1, S2) or a .toml file")->required();
+  cmd->add_option("--agent", o->agent, "Agent preset in spec/agents (q_tmin0.05, q_tmin1.5, q_tmin2, rbe, dae, rbdae) or a .toml file")->required();
+  cmd->add_option("--set", o->sets, "Override a parameter, key=value (keys: spec/agents/base.toml, spec/scenarios/base.toml); repeatable");
+  cmd->add_option("--seeds", o->seeds, "Seed range A-B, inclusive")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--out", o->out, "Output folder (created if missing)")->capture_default_str();
+  cmd->add_option("--spec", o->spec, "Spec folder (default: $TWOFACETS_SPEC_DIR or the source tree's spec/)");
+  return [o, argv]() -> int {
+    if (o->threads < 0) throw InputError("--threads " + std::to_string(o->threads) + ": must be >= 0");
+    const SeedRange seeds = parseSeedRange(o->seeds, "--seeds");
+    const std::string spec = o->spec.empty() ? defaultSpecDir() : o->spec;
+    const RunConfig config = resolveRun(spec, o->scenario, o->agent, o->sets);
+    const Scenario scenario = buildScenario(config.scenario);
+    int threads = o->threads;
+    if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::error_code ec;
+    std::filesystem::create_directories(o->out, ec);
+    if (ec || !std::filesystem::is_directory(o->out))
+      throw InputError("--out " + o->out + ": cannot create the folder");
+    const bool tty = ::isatty(2) != 0;
+    ProgressFn progress;
+    if (tty)
+      progress = [](std::uint64_t done, std::uint64_t total) {
+        std::fprintf(stderr, "\r%llu/%llu seeds", static_cast<unsigned long long>(done),
+                     static_cast<unsigned long long>(total));
+        if (done == total) std::fprintf(stderr, "\n");
+      };
+    const auto results = runSeeds(scenario, config.agent, config.rootSeed, seeds, threads, progress);
+    writeFileAtomic(o->out + "/manifest.json", manifestJson(config, seeds, threads, argv));
+    writeFileAtomic(o->out + "/epochs.csv", epochsCsv(scenario, config.agent, results));
+    return 0;
+  };
+}
+
+}  // namespace twofacets::cli

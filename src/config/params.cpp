@@ -1,0 +1,95 @@
+#include "config/params.hpp"
+
+#include <functional>
+#include <stdexcept>
+
+#include "core/error.hpp"
+
+namespace twofacets {
+namespace {
+
+// Range checks read as "key must be in (0, 1]" and name the value's origin.
+struct Checker {
+  const Settings& s;
+  double number(const std::string& key, double lo, double hi, bool loOpen, bool hiOpen) const {
+    const double v = s.number(key);
+    if ((loOpen ? v <= lo : v < lo) || (hiOpen ? v >= hi : v > hi))
+      s.reject(key, "must be in " + std::string(loOpen ? "(" : "[") + formatValue(toml::value(lo)) + ", " +
+                        formatValue(toml::value(hi)) + (hiOpen ? ")" : "]"));
+    return v;
+  }
+  int integer(const std::string& key, long long lo, long long hi) const {
+    const long long v = s.integer(key);
+    if (v < lo || v > hi)
+      s.reject(key, "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+    return static_cast<int>(v);
+  }
+  template <class E>
+  E choice(const std::string& key, E (*parse)(std::string_view)) const {
+    try {
+      return parse(s.text(key));
+    } catch (const std::invalid_argument& e) {
+      s.reject(key, e.what());
+    }
+  }
+};
+
+constexpr double kInf = 1e300;
+
+}  // namespace
+
+AgentParams agentFromSettings(const std::string& name, const Settings& s) {
+  const Checker c{s};
+  AgentParams p;
+  p.name = name;
+  p.temperature.t0 = c.number("temperature.t0", 0, 1e6, true, false);
+  p.temperature.decay = c.number("temperature.decay", 0, 1, true, false);
+  p.temperature.floor = c.number("temperature.floor", 0, p.temperature.t0, true, false);
+  p.temperature.reset = c.choice<TemperatureReset>("temperature.reset", [](std::string_view v) {
+    if (v == "run") return TemperatureReset::Run;
+    if (v == "episode") return TemperatureReset::Episode;
+    throw std::invalid_argument("expected run or episode");
+  });
+  p.qInit.low = c.number("q_init.low", -1e6, 1e6, false, false);
+  p.qInit.high = c.number("q_init.high", p.qInit.low, 1e6, false, false);
+  p.gamma = c.number("learning.gamma", 0, 1, false, true);
+  p.rate.initial = c.number("learning.rate", 0, 1, true, false);
+  p.rate.decay = c.number("learning.rate_decay", 0, 1, true, false);
+  p.rate.floor = c.number("learning.rate_floor", 0, p.rate.initial, false, false);
+  p.recency.enabled = s.boolean("recency.enabled");
+  p.recency.weight = c.number("recency.weight", 0, kInf, false, false);
+  p.recency.decay = c.number("recency.decay", 0, 1, false, false);
+  p.recency.scope = c.choice<RecencyScope>("recency.scope", parseRecencyScope);
+  auto& d = p.detector;
+  d.enabled = s.boolean("detector.enabled");
+  d.test = c.choice<DetectorTest>("detector.test", parseDetectorTest);
+  d.alpha = c.number("detector.alpha", 0, 1, true, true);
+  d.window = c.integer("detector.window", 1, 64);
+  d.memory = c.integer("detector.memory", 1, 1024);
+  if (d.test == DetectorTest::Calibrated && d.window + d.memory < 3)
+    s.reject("detector.memory", "the calibrated test needs window + memory >= 3");
+  d.zeroVariance = c.choice<ZeroVariance>("detector.zero_variance", parseZeroVariance);
+  d.clear = c.choice<DetectClear>("detector.clear", parseDetectClear);
+  d.when = c.choice<DetectWhen>("detector.when", parseDetectWhen);
+  d.resetRate = s.boolean("detector.reset_rate");
+  return p;
+}
+
+ScenarioParams scenarioFromSettings(const std::string& name, const Settings& s) {
+  const Checker c{s};
+  ScenarioParams p;
+  p.name = name;
+  p.mazeBefore = s.path("maze.before");
+  if (p.mazeBefore.empty()) s.reject("maze.before", "a scenario needs a first maze");
+  p.mazeAfter = s.path("maze.after");
+  p.epochs = c.integer("epoch.count", 1, 1000000);
+  p.cap = c.integer("epoch.cap", 1, 100000000);
+  p.changeEpoch = c.integer("maze.change_epoch", 1, p.epochs + 1);
+  p.rewards.move = c.number("reward.move", -1e6, 0, false, false);
+  p.rewards.goal = c.number("reward.goal", 0, 1e6, true, false);
+  p.rewards.bump = c.number("reward.bump", -1e6, p.rewards.move, false, false);
+  p.path = c.choice<PathReading>("metrics.path", parsePathReading);
+  return p;
+}
+
+}  // namespace twofacets

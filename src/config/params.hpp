@@ -1,0 +1,50 @@
+#pragma once
+// The resolved parameters of an agent and of a scenario. Their values come from spec/ files
+// (spec/agents/base.toml, spec/scenarios/base.toml and the overlays); the code holds none of
+// the paper's constants.
+#include <string>
+
+#include "config/settings.hpp"
+#include "detect/detector.hpp"
+#include "env/environment.hpp"
+#include "explore/recency.hpp"
+#include "learn/q_table.hpp"
+#include "learn/q_update.hpp"
+#include "learn/temperature.hpp"
+#include "maze/optimal.hpp"
+
+namespace twofacets {
+
+struct RecencyParams {
+  bool enabled = false;
+  double weight = 0;  // A4: the "alpha" of Q' = Q + alpha R
+  double decay = 0;
+  RecencyScope scope = RecencyScope::Global;
+};
+
+struct AgentParams {
+  std::string name;
+  TemperatureSchedule temperature;
+  QInit qInit;
+  double gamma = 0;
+  LearningRate rate;
+  RecencyParams recency;
+  DetectorParams detector;
+};
+
+struct ScenarioParams {
+  std::string name;
+  std::string mazeBefore;  // file paths
+  std::string mazeAfter;   // "" for a maze that never changes
+  int changeEpoch = 0;     // first epoch on mazeAfter
+  int epochs = 0;
+  int cap = 0;
+  Rewards rewards;
+  PathReading path = PathReading::Mean;
+};
+
+// Read and check every key; an out-of-range value throws InputError naming its origin.
+AgentParams agentFromSettings(const std::string& name, const Settings& s);
+ScenarioParams scenarioFromSettings(const std::string& name, const Settings& s);
+
+}  // namespace twofacets

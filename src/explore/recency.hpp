@@ -1,0 +1,70 @@
+#pragma once
+// X1-X3 (spec/algorithms.md): the recency values R(s, a) of RBE (section 2.1, Fig. 7 step 7).
+// Per step the chosen pair is set to 0 and every other pair in scope grows by 1; at the end of
+// every epoch all values are multiplied by `decay`.
+//
+// R is kept as a decayed part d plus a whole count n of steps since the last decay or choice:
+// R = d + n. The literal table (RecencyTable) updates every pair each step; Recency keeps the
+// same numbers lazily, touching only the row it reads and replaying missed epoch ends with the
+// same floating-point operations, so the two agree exactly.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "env/environment.hpp"
+
+namespace twofacets {
+
+// A5 (spec/ambiguities.md): which pairs grow by 1 per step.
+enum class RecencyScope {
+  Global,  // every other (s, a) in the table (Fig. 7: "for all other (s,a)")
+  State,   // only the other actions of the current state
+};
+RecencyScope parseRecencyScope(std::string_view s);  // throws std::invalid_argument
+std::string_view toString(RecencyScope s);
+
+class Recency {
+ public:
+  Recency(int states, RecencyScope scope, double decay);
+  // R(s, a) for every action of s.
+  std::array<double, kActions> row(int s);
+  double value(int s, int a);
+  // X2: after choosing a in s.
+  void choose(int s, int a);
+  // X3: at the end of an epoch (also a capped one).
+  void endEpoch();
+
+ private:
+  void refresh(int s);
+  RecencyScope scope_;
+  double decay_;
+  std::vector<double> d_;                 // per pair: decayed part as of its stamp
+  std::vector<std::int64_t> stamp_;       // Global: clock when counting restarted; State: count n
+  std::vector<std::int32_t> rowEpoch_;    // per state: epoch its row is current for
+  std::vector<std::int64_t> epochLength_; // Global: steps in each finished epoch
+  std::int64_t clock_ = 0;                // Global: steps so far in the current epoch
+  std::int32_t epoch_ = 0;
+};
+
+// The literal reading: a full table of (d, n), every pair touched every step.
+class RecencyTable {
+ public:
+  RecencyTable(int states, RecencyScope scope, double decay);
+  double value(int s, int a) const;
+  void choose(int s, int a);
+  void endEpoch();
+  // The whole count n of one pair (the part that must grow by exactly 1 per step).
+  std::int64_t count(int s, int a) const { return n_[pair(s, a)]; }
+  double decayed(int s, int a) const { return d_[pair(s, a)]; }
+
+ private:
+  static std::size_t pair(int s, int a) { return static_cast<std::size_t>(s * kActions + a); }
+  RecencyScope scope_;
+  double decay_;
+  std::vector<double> d_;
+  std::vector<std::int64_t> n_;
+};
+
+}  // namespace twofacets

@@ -1,0 +1,118 @@
+#include "run/output.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <openssl/evp.h>
+
+#include "core/error.hpp"
+#include "run/format.hpp"
+#include "twofacets/version_info.hpp"
+
+namespace twofacets {
+
+std::string epochsCsv(const Scenario& scenario, const AgentParams& agent,
+                      const std::vector<SeedResult>& results) {
+  std::string out = kEpochsHeader;
+  out += '\n';
+  const std::string prefix = scenario.params.name + "," + agent.name + ",";
+  for (const auto& r : results) {
+    const std::string seed = std::to_string(r.seed) + ",";
+    for (const auto& e : r.epochs) {
+      out += prefix;
+      out += seed;
+      out += std::to_string(e.epoch) + ",";
+      out += scenario.phases[static_cast<std::size_t>(e.phase)].name + ",";
+      out += std::to_string(e.steps) + ",";
+      out += e.reachedGoal ? "1," : "0,";
+      out += formatDouble(e.estimationError) + ",";
+      out += std::to_string(e.detections) + ",";
+      out += formatDouble(e.temperature) + ",";
+      out += formatDouble(e.learningRate);
+      out += '\n';
+    }
+  }
+  return out;
+}
+
+std::string sha256File(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  const std::string data = buf.str();
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  EVP_Digest(data.data(), data.size(), md, &len, EVP_sha256(), nullptr);
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned int i = 0; i < len; ++i) {
+    out += hex[md[i] >> 4];
+    out += hex[md[i] & 15];
+  }
+  return out;
+}
+
+std::string manifestJson(const RunConfig& c, SeedRange seeds, int threads, const std::vector<std::string>& argv) {
+  using nlohmann::ordered_json;
+  ordered_json j;
+  j["tool"] = "twofacets";
+  j["version"] = build::kVersion;
+  j["git_commit"] = build::kGitCommit;
+  j["compiler"] = std::string("g++ ") + __VERSION__;
+  j["command"] = argv;
+  j["scenario"] = c.scenario.name;
+  j["agent"] = c.agent.name;
+  j["root_seed"] = c.rootSeed;
+  j["seeds"] = {{"first", seeds.first}, {"last", seeds.last}, {"count", seeds.count()}};
+  j["stream"] = "pcg64 per (root_seed, scenario, agent, seed), src/core/rng.hpp makeStream";
+  j["threads"] = threads;
+  auto params = [](const Layered& l) {
+    ordered_json p, from;
+    for (const auto& [k, s] : l.settings.entries()) {
+      const auto& v = s.value;
+      if (v.is_floating()) p[k] = v.as_floating();
+      else if (v.is_integer()) p[k] = v.as_integer();
+      else if (v.is_boolean()) p[k] = v.as_boolean();
+      else p[k] = formatValue(v);
+      from[k] = s.origin;
+    }
+    return std::pair{p, from};
+  };
+  auto [ap, af] = params(c.agentLayer);
+  auto [sp, sf] = params(c.scenarioLayer);
+  j["agent_parameters"] = ap;
+  j["scenario_parameters"] = sp;
+  j["parameter_origins"] = {{"agent", af}, {"scenario", sf}};
+  ordered_json files = ordered_json::object();
+  for (const auto& f : c.files) files[f] = sha256File(f);
+  j["spec_files_sha256"] = files;
+  return j.dump(2) + "\n";
+}
+
+void writeFileAtomic(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path + ": cannot write file");
+    out << content;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw InputError(path + ": write failed");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": cannot rename into place: " + ec.message());
+  }
+}
+
+}  // namespace twofacets

@@ -1,0 +1,28 @@
+#pragma once
+// O1-O2 (spec/algorithms.md): what a run writes. Files are written to a temporary name in the
+// same folder and renamed, so a failed run never leaves a half-written file.
+#include <string>
+#include <vector>
+
+#include "config/spec.hpp"
+#include "run/sweep.hpp"
+
+namespace twofacets {
+
+inline constexpr const char* kEpochsHeader =
+    "scenario,agent,seed,epoch,maze,steps,reached_goal,estimation_error,detections,temperature,"
+    "learning_rate";
+
+std::string epochsCsv(const Scenario& scenario, const AgentParams& agent,
+                      const std::vector<SeedResult>& results);
+
+// The manifest: every resolved parameter, seeds, spec file hashes, commit, compiler, version.
+std::string manifestJson(const RunConfig& config, SeedRange seeds, int threads,
+                         const std::vector<std::string>& argv);
+
+// Writes `content` to `path` atomically (temporary file, then rename). Throws InputError.
+void writeFileAtomic(const std::string& path, const std::string& content);
+
+std::string sha256File(const std::string& path);
+
+}  // namespace twofacets

@@ -1,0 +1,61 @@
+#include "run/sweep.hpp"
+
+#include <atomic>
+#include <charconv>
+#include <mutex>
+#include <thread>
+
+#include "core/error.hpp"
+
+namespace twofacets {
+
+SeedRange parseSeedRange(const std::string& text, const std::string& flag) {
+  auto bad = [&](const std::string& why) -> SeedRange {
+    throw InputError(flag + " " + text + ": " + why);
+  };
+  auto number = [&](std::string_view part, std::uint64_t& out) {
+    if (part.empty() || part.front() == '+' || part.front() == '-') return false;
+    auto [p, ec] = std::from_chars(part.data(), part.data() + part.size(), out);
+    return ec == std::errc() && p == part.data() + part.size();
+  };
+  const std::string_view t(text);
+  const auto dash = t.find('-');
+  SeedRange r;
+  if (dash == std::string_view::npos) {
+    if (!number(t, r.first)) return bad("expected A-B with whole numbers A <= B");
+    r.last = r.first;
+  } else if (!number(t.substr(0, dash), r.first) || !number(t.substr(dash + 1), r.last)) {
+    return bad("expected A-B with whole numbers A <= B");
+  }
+  if (r.first > r.last) return bad("the first seed is greater than the last");
+  if (r.last - r.first >= kMaxSeeds) return bad("more than " + std::to_string(kMaxSeeds) + " seeds");
+  return r;
+}
+
+std::vector<SeedResult> runSeeds(const Scenario& scenario, const AgentParams& agent,
+                                 std::uint64_t rootSeed, SeedRange seeds, int threads,
+                                 const ProgressFn& progress) {
+  const std::uint64_t n = seeds.count();
+  std::vector<SeedResult> out(n);
+  std::atomic<std::uint64_t> next{0}, done{0};
+  std::mutex progressLock;
+  auto worker = [&] {
+    for (std::uint64_t i; (i = next.fetch_add(1)) < n;) {
+      const std::uint64_t seed = seeds.first + i;
+      out[i] = {seed, runSeed(scenario, agent, makeStream(rootSeed, scenario.params.name, agent.name, seed))};
+      const std::uint64_t d = done.fetch_add(1) + 1;
+      if (progress) {
+        std::lock_guard lock(progressLock);
+        progress(d, n);
+      }
+    }
+  };
+  const auto count = static_cast<std::uint64_t>(std::max(1, threads));
+  std::vector<std::thread> pool;
+  for (std::uint64_t k = 1; k < std::min(count, n); ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  return out;
+}
+
+}  // namespace twofacets

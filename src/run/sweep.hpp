@@ -1,0 +1,34 @@
+#pragma once
+// P4 (spec/algorithms.md): many seeds of one (scenario, agent), spread over threads. Each seed
+// has its own stream and its own slot in the result, so the output never depends on the
+// thread count or on the order in which threads finish.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "run/runner.hpp"
+
+namespace twofacets {
+
+struct SeedRange {
+  std::uint64_t first = 0;
+  std::uint64_t last = 0;  // inclusive
+  std::uint64_t count() const { return last - first + 1; }
+};
+// "A-B" or "A" (A <= B, both >= 0, at most kMaxSeeds seeds). Throws InputError naming `flag`.
+inline constexpr std::uint64_t kMaxSeeds = 10'000'000;
+SeedRange parseSeedRange(const std::string& text, const std::string& flag);
+
+struct SeedResult {
+  std::uint64_t seed;
+  std::vector<EpochRecord> epochs;
+};
+
+using ProgressFn = std::function<void(std::uint64_t done, std::uint64_t total)>;
+
+std::vector<SeedResult> runSeeds(const Scenario& scenario, const AgentParams& agent,
+                                 std::uint64_t rootSeed, SeedRange seeds, int threads,
+                                 const ProgressFn& progress = {});
+
+}  // namespace twofacets

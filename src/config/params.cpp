@@ -84,6 +84,7 @@ ScenarioParams scenarioFromSettings(const std::string& name, const Settings& s) 
   p.mazeAfter = s.path("maze.after");
   p.epochs = c.integer("epoch.count", 1, 1000000);
   p.cap = c.integer("epoch.cap", 1, 100000000);
+  p.cappedCounts = s.boolean("epoch.capped_counts");
   p.changeEpoch = c.integer("maze.change_epoch", 1, p.epochs + 1);
   p.rewards.move = c.number("reward.move", -1e6, 0, false, false);
   p.rewards.goal = c.number("reward.goal", 0, 1e6, true, false);

@@ -39,6 +39,7 @@ struct ScenarioParams {
   int changeEpoch = 0;     // first epoch on mazeAfter
   int epochs = 0;
   int cap = 0;
+  bool cappedCounts = true;  // A13: false: only goal-reaching epochs advance the maze schedule
   Rewards rewards;
   PathReading path = PathReading::Mean;
 };

@@ -19,12 +19,12 @@ enum class DetectorTest {
 DetectorTest parseDetectorTest(std::string_view s);  // throws std::invalid_argument
 std::string_view toString(DetectorTest t);
 
-// A13: what a detection clears in the detector besides resetting T and the learning rate.
+// A10: what a detection clears in the detector besides resetting T and the learning rate.
 enum class DetectClear { Pair, All, None };
 DetectClear parseDetectClear(std::string_view s);
 std::string_view toString(DetectClear c);
 
-// A14: when the test runs ("if the current exploration temperature T = inf(T)", Fig. 7).
+// A11: when the test runs ("if the current exploration temperature T = inf(T)", Fig. 7).
 enum class DetectWhen { Floor, Always };
 DetectWhen parseDetectWhen(std::string_view s);
 std::string_view toString(DetectWhen w);
@@ -38,7 +38,7 @@ struct DetectorParams {
   ZeroVariance zeroVariance = ZeroVariance::Limit;
   DetectClear clear = DetectClear::Pair;
   DetectWhen when = DetectWhen::Floor;
-  bool resetRate = true;  // A12
+  bool resetRate = true;  // A10
 };
 
 class Detector {

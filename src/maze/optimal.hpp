@@ -24,7 +24,7 @@ double optimalValueAtDistance(int d, const Rewards& r, double gamma);
 // the goal and blocks get 0 (never read: the goal is terminal, blocks are never occupied).
 std::vector<double> optimalValues(const Maze& m, const Rewards& r, double gamma);
 
-// A10 (spec/ambiguities.md): which cells make "the optimal path".
+// A12 (spec/ambiguities.md): which cells make "the optimal path".
 enum class PathReading { Mean, Union, Canonical };
 PathReading parsePathReading(std::string_view s);  // throws std::invalid_argument
 std::string_view toString(PathReading p);

@@ -56,8 +56,9 @@ std::vector<EpochRecord> runSeed(const Scenario& scenario, const AgentParams& ag
   double rate = agent.rate.initial;
   std::vector<EpochRecord> out;
   out.reserve(static_cast<std::size_t>(sp.epochs));
+  int counted = 0;  // epochs that advance the maze schedule (A13)
   for (int epoch = 1; epoch <= sp.epochs; ++epoch) {
-    const MazePhase& phase = scenario.phaseFor(epoch);
+    const MazePhase& phase = scenario.phaseFor(counted + 1);
     const Environment& env = phase.env;
     if (sched.reset == TemperatureReset::Episode) t = sched.t0;  // A1
     int s = env.start();
@@ -102,6 +103,7 @@ std::vector<EpochRecord> runSeed(const Scenario& scenario, const AgentParams& ag
       }
     }
     if (recency) recency->endEpoch();  // X3
+    if (reached || sp.cappedCounts) ++counted;
     const auto phaseIndex = static_cast<std::size_t>(&phase - scenario.phases.data());
     out.push_back({epoch, static_cast<int>(phaseIndex), steps, reached,
                    estimationError(q, phase.path, vstar[phaseIndex]), detections, t, rate});

@@ -23,7 +23,8 @@ struct MazePhase {
 struct Scenario {
   ScenarioParams params;
   std::vector<MazePhase> phases;  // ordered by fromEpoch; phases[0].fromEpoch == 1
-  const MazePhase& phaseFor(int epoch) const;
+  // The maze in force for the n-th counted epoch (n = epoch unless capped epochs do not count).
+  const MazePhase& phaseFor(int counted) const;
 };
 
 // Loads the mazes a scenario names. Throws InputError for a bad maze file.

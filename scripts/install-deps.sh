@@ -8,7 +8,7 @@ profile=${1:-build}
 pkgs=(build-essential cmake pkg-config git
       libeigen3-dev libboost-dev libarmadillo-dev
       libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
-      libcli11-dev libtoml11-dev nlohmann-json3-dev libpcg-cpp-dev)
+      libcli11-dev libtoml11-dev nlohmann-json3-dev libpcg-cpp-dev libssl-dev)
 case $profile in
   build) ;;
   report) pkgs+=(gnuplot-nox texlive-latex-base texlive-latex-recommended

@@ -18,25 +18,26 @@ ZeroVariance parseZeroVariance(std::string_view s) {
 std::string_view toString(ZeroVariance z) { return z == ZeroVariance::Limit ? "limit" : "never"; }
 
 PooledT pooledT(std::span<const double> memory, std::span<const double> window) {
-  const double shift = memory.empty() ? window[0] : memory[0];
-  auto meanOf = [shift](std::span<const double> x) {
-    double s = 0;
-    for (double v : x) s += v - shift;
-    return s / static_cast<double>(x.size());
+  // Each group is shifted by its own first value, so a group of identical observations has
+  // exactly zero deviations (and zero variance) whatever rounding its mean would suffer.
+  struct Moments {
+    double first, meanShift, sumSquares;
   };
-  auto sumSquares = [shift](std::span<const double> x, double mean) {
-    double s = 0;
+  auto moments = [](std::span<const double> x) {
+    Moments r{x[0], 0, 0};
+    for (double v : x) r.meanShift += v - r.first;
+    r.meanShift /= static_cast<double>(x.size());
     for (double v : x) {
-      const double d = (v - shift) - mean;
-      s += d * d;
+      const double d = (v - r.first) - r.meanShift;
+      r.sumSquares += d * d;
     }
-    return s;
+    return r;
   };
-  const double mm = meanOf(memory), mw = meanOf(window);
+  const Moments mm = moments(memory), mw = moments(window);
   const int k = static_cast<int>(window.size()), m = static_cast<int>(memory.size());
   const int df = k + m - 2;
-  const double sp2 = (sumSquares(memory, mm) + sumSquares(window, mw)) / df;
-  const double diff = mw - mm;
+  const double sp2 = (mm.sumSquares + mw.sumSquares) / df;
+  const double diff = (mw.first - mm.first) + (mw.meanShift - mm.meanShift);
   double t;
   if (sp2 > 0) {
     t = diff / std::sqrt(sp2 * (1.0 / k + 1.0 / m));

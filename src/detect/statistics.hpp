@@ -19,8 +19,8 @@ struct PooledT {
   int df;         // k + m - 2
 };
 // D2: the pooled two-sample t statistic of the window (latest k observations) against the
-// memory (the m observations before them). Computed on values shifted by memory[0], so that
-// identical observations give exactly zero variance. Requires k + m >= 3.
+// memory (the m observations before them). Each group is shifted by its first value, so that
+// identical observations give exactly zero variance. Requires k >= 1, m >= 1, k + m >= 3.
 PooledT pooledT(std::span<const double> memory, std::span<const double> window);
 
 // D3: the two-sided critical value t_{df, 1 - alpha/2} (Boost.Math).

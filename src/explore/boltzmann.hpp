@@ -13,8 +13,9 @@ namespace twofacets {
 std::array<double, kActions> boltzmannWeights(std::span<const double, kActions> q, double t);
 std::array<double, kActions> boltzmannProbabilities(std::span<const double, kActions> q, double t);
 
-// Draws one action: u = U[0,1) * sum of weights, then the first action whose cumulative weight
-// exceeds u (one engine draw per call). An action of weight 0 is never chosen.
+// Draws one action (one engine draw per call): u = U[0,1) * sum of weights; for each action in
+// order, return it if u < its weight, else subtract its weight from u. An action of weight 0
+// is never chosen.
 int sampleBoltzmann(std::span<const double, kActions> q, double t, Rng& rng);
 
 }  // namespace twofacets

@@ -28,7 +28,11 @@ Maze parseMaze(std::string_view text, const std::string& origin) {
     ++lineNo;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (!line.empty() && line.front() == ';') continue;
-    if (line.empty()) fail(origin, lineNo, 1, "empty line inside the maze (use ';' for comments)");
+    if (line.empty()) {
+      // Blank lines may end the file; inside the maze they would silently shift rows.
+      if (text.find_first_not_of("\r\n", std::min(pos, text.size())) == std::string_view::npos) break;
+      fail(origin, lineNo, 1, "empty line inside the maze (use ';' for comments)");
+    }
     if (m.rows == 0) {
       firstRowLine = lineNo;
       m.cols = static_cast<int>(line.size());

@@ -64,7 +64,11 @@ std::string manifestJson(const RunConfig& c, SeedRange seeds, int threads, const
   j["tool"] = "twofacets";
   j["version"] = build::kVersion;
   j["git_commit"] = build::kGitCommit;
+#if defined(__clang__)
+  j["compiler"] = std::string("clang ") + __clang_version__;
+#else
   j["compiler"] = std::string("g++ ") + __VERSION__;
+#endif
   j["command"] = argv;
   j["scenario"] = c.scenario.name;
   j["agent"] = c.agent.name;

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "core/error.hpp"
 #include "detect/detector.hpp"
 #include "explore/boltzmann.hpp"
 #include "explore/recency.hpp"
@@ -27,7 +28,15 @@ Scenario buildScenario(const ScenarioParams& p) {
                         optimalPathCells(m, p.path), from});
   };
   add(p.mazeBefore, 1);
-  if (!p.mazeAfter.empty() && p.changeEpoch <= p.epochs) add(p.mazeAfter, p.changeEpoch);
+  if (!p.mazeAfter.empty() && p.changeEpoch <= p.epochs) {
+    add(p.mazeAfter, p.changeEpoch);
+    // The tables are sized by the first maze; a change may move blocks, nothing else.
+    const Maze& a = s.phases[0].env.maze();
+    const Maze& b = s.phases[1].env.maze();
+    if (a.rows != b.rows || a.cols != b.cols || a.start != b.start || a.goal != b.goal)
+      throw InputError(p.mazeAfter + ": the changed maze must have the size, start and goal of " +
+                       p.mazeBefore);
+  }
   return s;
 }
 

@@ -1,1 +1,15 @@
+# Unit tests (ctest -L unit): one GoogleTest executable per area, a golden-trace test with
+# fixtures in data/golden, and the command-line tests in cli_test.sh.
+set(TWOFACETS_UNIT_TESTS
+  rng maze optimal constraints environment boltzmann temperature q_update recency
+  detector statistics settings params runner sweep output golden)
+foreach(area IN LISTS TWOFACETS_UNIT_TESTS)
+  twofacets_add_test(${area}_test unit ${area}_test.cpp)
+  target_include_directories(${area}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()
+target_link_libraries(output_test PRIVATE nlohmann_json::nlohmann_json)
 
+add_test(NAME cli_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:twofacets>
+                 ${PROJECT_SOURCE_DIR}/spec)
+set_tests_properties(cli_test PROPERTIES LABELS unit TIMEOUT 120)

@@ -6,6 +6,7 @@ add_library(twofacets_core
   detect/statistics.cpp detect/detector.cpp
   config/settings.cpp config/params.cpp config/spec.cpp
   run/runner.cpp run/sweep.cpp run/output.cpp)
+target_sources(twofacets_core PRIVATE run/plan.cpp run/chunks.cpp run/sweep_job.cpp run/merge.cpp)
 add_library(twofacets::core ALIAS twofacets_core)
 add_dependencies(twofacets_core twofacets_version_info)
 target_compile_features(twofacets_core PUBLIC cxx_std_20)
@@ -18,5 +19,6 @@ target_link_libraries(twofacets_core
   PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads twofacets::warnings)
 
 add_executable(twofacets cli/main.cpp cli/run_command.cpp cli/maze_command.cpp)
+target_sources(twofacets PRIVATE cli/sweep_command.cpp cli/merge_command.cpp)
 target_link_libraries(twofacets PRIVATE twofacets::core CLI11::CLI11 twofacets::warnings)
 set_target_properties(twofacets PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   (void)before;
   cli::Action run = cli::addRun(app, args);
   cli::Action maze = cli::addMaze(app);
+  cli::Action sweep = cli::addSweep(app, args);
+  cli::Action merge = cli::addMerge(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -32,6 +34,8 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("maze")) return maze();
+    if (app.got_subcommand("sweep")) return sweep();
+    if (app.got_subcommand("merge")) return merge();
   } catch (const InputError& e) {
     std::cerr << "twofacets: " << e.what() << "\n";
     return 2;

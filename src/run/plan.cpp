@@ -1,0 +1,188 @@
+#include "run/plan.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+
+#include <toml.hpp>
+
+#include "config/spec.hpp"
+#include "core/error.hpp"
+
+namespace twofacets {
+namespace {
+
+std::string where(const toml::value& v, const std::string& file) {
+  const auto loc = v.location();
+  return file + ":" + std::to_string(loc.line()) + ":" + std::to_string(loc.column());
+}
+
+// The first line of a toml11 message, which otherwise spans several lines with a drawing.
+std::string firstLine(const std::string& s) {
+  auto line = s.substr(0, s.find('\n'));
+  const auto p = line.find("] ");
+  if (line.rfind("[error", 0) == 0 && p != std::string::npos) line = line.substr(p + 2);
+  return line;
+}
+
+// Typed access to one table of the plan; every error names file:line:col.
+class Table {
+ public:
+  Table(const toml::value& v, std::string file, std::string what)
+      : v_(v), file_(std::move(file)), what_(std::move(what)) {}
+
+  void allowOnly(const std::set<std::string>& keys) const {
+    for (const auto& [k, val] : v_.as_table())
+      if (keys.count(k) == 0) {
+        std::string known;
+        for (const auto& n : keys) known += (known.empty() ? "" : ", ") + n;
+        throw InputError(where(val, file_) + ": unknown key '" + k + "' in " + what_ + " (known: " + known + ")");
+      }
+  }
+  bool has(const std::string& key) const { return v_.as_table().count(key) != 0; }
+  const toml::value& get(const std::string& key) const {
+    const auto& t = v_.as_table();
+    auto it = t.find(key);
+    if (it == t.end()) throw InputError(where(v_, file_) + ": " + what_ + " lacks the key '" + key + "'");
+    return it->second;
+  }
+  std::string text(const std::string& key) const {
+    const auto& v = get(key);
+    if (!v.is_string()) throw InputError(where(v, file_) + ": key '" + key + "' must be a string");
+    return v.as_string().str;
+  }
+  // A non-empty array of non-empty strings, with the value of each element for error messages.
+  std::vector<std::pair<std::string, const toml::value*>> texts(const std::string& key, bool allowEmptyItems) const {
+    const auto& v = get(key);
+    if (!v.is_array() || v.as_array().empty())
+      throw InputError(where(v, file_) + ": key '" + key + "' must be a non-empty array of strings");
+    std::vector<std::pair<std::string, const toml::value*>> out;
+    for (const auto& item : v.as_array()) {
+      if (!item.is_string() || (!allowEmptyItems && item.as_string().str.empty()))
+        throw InputError(where(item, file_) + ": key '" + key + "' must hold non-empty strings");
+      out.emplace_back(item.as_string().str, &item);
+    }
+    return out;
+  }
+  SeedRange seeds(const std::string& key) const {
+    const auto& v = get(key);
+    if (!v.is_string()) throw InputError(where(v, file_) + ": key '" + key + "' must be a string \"A-B\"");
+    return parseSeedRange(v.as_string().str, where(v, file_) + ": " + key);
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  const toml::value& v_;
+  std::string file_;
+  std::string what_;
+};
+
+// An unknown name is reported where the plan wrote it, with the names the spec knows.
+void requireKnown(const std::string& name, const toml::value& at, const std::string& file,
+                  const std::string& folder, const char* what) {
+  const auto known = knownNames(folder);
+  if (std::find(known.begin(), known.end(), name) != known.end()) return;
+  std::string list;
+  for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+  throw InputError(where(at, file) + ": unknown " + what + " '" + name + "' (known: " + list + ")");
+}
+
+PlanFigure readFigure(const toml::value& v, const std::string& file, const std::string& specDir) {
+  if (!v.is_table()) throw InputError(where(v, file) + ": each figure must be a table [[figure]]");
+  const Table t(v, file, "[[figure]]");
+  t.allowOnly({"id", "caption", "section", "scenario", "agents", "metrics", "panels"});
+  PlanFigure f;
+  f.id = t.text("id");
+  if (f.id.empty()) throw InputError(where(t.get("id"), file) + ": key 'id' must not be empty");
+  f.caption = t.text("caption");
+  f.section = t.text("section");
+  f.scenario = t.text("scenario");
+  requireKnown(f.scenario, t.get("scenario"), file, specDir + "/scenarios", "scenario");
+  for (const auto& [name, at] : t.texts("agents", false)) {
+    requireKnown(name, *at, file, specDir + "/agents", "agent preset");
+    if (std::find(f.agents.begin(), f.agents.end(), name) != f.agents.end())
+      throw InputError(where(*at, file) + ": agent preset '" + name + "' is listed twice");
+    f.agents.push_back(name);
+  }
+  const auto& metrics = plottableMetrics();
+  for (const auto& [name, at] : t.texts("metrics", false)) {
+    if (std::find(metrics.begin(), metrics.end(), name) == metrics.end()) {
+      std::string list;
+      for (const auto& n : metrics) list += (list.empty() ? "" : ", ") + n;
+      throw InputError(where(*at, file) + ": unknown metric '" + name + "' (known: " + list + ")");
+    }
+    f.metrics.push_back(name);
+  }
+  if (t.has("panels")) {
+    for (const auto& p : t.texts("panels", true)) f.panels.push_back(p.first);
+    if (f.panels.size() != f.metrics.size())
+      throw InputError(where(t.get("panels"), file) + ": 'panels' must have one caption per metric (" +
+                       std::to_string(f.metrics.size()) + ")");
+  } else {
+    f.panels.assign(f.metrics.size(), "");
+  }
+  return f;
+}
+
+}  // namespace
+
+const std::vector<std::string>& plottableMetrics() {
+  static const std::vector<std::string> metrics{"steps",      "reached_goal", "estimation_error",
+                                                "detections", "temperature",  "learning_rate"};
+  return metrics;
+}
+
+std::vector<PlanPair> Plan::pairs() const {
+  std::vector<PlanPair> out;
+  for (const auto& f : figures)
+    for (const auto& a : f.agents) {
+      const bool seen = std::any_of(out.begin(), out.end(),
+                                    [&](const PlanPair& p) { return p.scenario == f.scenario && p.agent == a; });
+      if (!seen) out.push_back({f.scenario, a, "figure " + f.id});
+    }
+  return out;
+}
+
+SeedRange planSeeds(const Plan& plan, const std::string& arg, const std::string& flag) {
+  if (arg.empty()) return plan.seeds;
+  if (arg == "test") return plan.testSeeds;
+  return parseSeedRange(arg, flag);
+}
+
+Plan loadPlan(const std::string& path, const std::string& specDir) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("--plan " + path + ": cannot open file");
+  toml::value root;
+  try {
+    root = toml::parse(in, path);
+  } catch (const toml::exception& e) {
+    const auto loc = e.location();
+    throw InputError(path + ":" + std::to_string(loc.line()) + ":" + std::to_string(loc.column()) + ": " +
+                     firstLine(e.what()));
+  } catch (const std::exception& e) {
+    throw InputError(path + ": " + firstLine(e.what()));
+  }
+  const Table t(root, path, "the plan");
+  t.allowOnly({"chunk_seeds", "seeds", "test_seeds", "figure"});
+  Plan plan;
+  plan.file = path;
+  const auto& chunk = t.get("chunk_seeds");
+  if (!chunk.is_integer() || chunk.as_integer() < 1 || static_cast<std::uint64_t>(chunk.as_integer()) > kMaxSeeds)
+    throw InputError(where(chunk, path) + ": chunk_seeds must be a whole number from 1 to " + std::to_string(kMaxSeeds));
+  plan.chunkSeeds = static_cast<std::uint64_t>(chunk.as_integer());
+  plan.seeds = t.seeds("seeds");
+  plan.testSeeds = t.seeds("test_seeds");
+  const auto& figs = t.get("figure");
+  if (!figs.is_array() || figs.as_array().empty())
+    throw InputError(where(figs, path) + ": the plan needs at least one [[figure]]");
+  std::set<std::string> ids;
+  for (const auto& f : figs.as_array()) {
+    plan.figures.push_back(readFigure(f, path, specDir));
+    if (!ids.insert(plan.figures.back().id).second)
+      throw InputError(where(f.as_table().at("id"), path) + ": figure id '" + plan.figures.back().id +
+                       "' is used twice");
+  }
+  return plan;
+}
+
+}  // namespace twofacets

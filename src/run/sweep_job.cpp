@@ -1,0 +1,170 @@
+#include "run/sweep_job.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "config/spec.hpp"
+#include "core/error.hpp"
+#include "run/merge.hpp"
+#include "run/output.hpp"
+
+namespace twofacets {
+namespace fs = std::filesystem;
+namespace {
+
+using nlohmann::ordered_json;
+
+std::optional<std::string> readIfPresent(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+// The first key whose value differs between two objects, as "key (a before, b now)".
+std::string firstDifference(const ordered_json& before, const ordered_json& now) {
+  for (const auto& [k, v] : now.items())
+    if (!before.contains(k)) return "'" + k + "' is new";
+    else if (before[k] != v) return "'" + k + "' was " + before[k].dump() + ", now " + v.dump();
+  for (const auto& [k, v] : before.items())
+    if (!now.contains(k)) return "'" + k + "' is gone";
+  return "";
+}
+
+// The maze files' hashes by file name. The TOML files are not compared: what they set is in
+// the parameters, so an edited comment does not invalidate a sweep.
+ordered_json mazeHashes(const ordered_json& manifest) {
+  ordered_json out = ordered_json::object();
+  for (const auto& [path, hash] : manifest.at("spec_files_sha256").items())
+    if (fs::path(path).extension() != ".toml") out[fs::path(path).filename().string()] = hash;
+  return out;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+struct ResolvedPair {
+  RunConfig config;
+  Scenario scenario;
+  std::string folder;
+};
+
+// Writes the pair's manifest unless one is there from a sweep with other settings, whose
+// chunks this sweep would otherwise mix with its own.
+void claimFolder(const Plan& plan, const SweepOptions& o, const ResolvedPair& p) {
+  const std::string path = p.folder + "/manifest.json";
+  const std::string fresh = sweepManifestJson(plan, o, p.config);
+  if (const auto existing = readIfPresent(path)) {
+    const std::string conflict = manifestConflict(*existing, fresh);
+    if (!conflict.empty())
+      throw InputError(path + ": this folder holds a sweep with other settings (" + conflict +
+                       "); use another --out");
+  }
+  writeFileAtomic(path, fresh);
+}
+
+}  // namespace
+
+std::string sweepManifestJson(const Plan& plan, const SweepOptions& o, const RunConfig& config) {
+  auto j = ordered_json::parse(manifestJson(config, o.seeds, o.threads, o.argv));
+  j["plan"] = {{"file", plan.file},
+               {"sha256", sha256File(plan.file)},
+               {"chunk_seeds", plan.chunkSeeds},
+               {"shard", std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count)}};
+  return j.dump(2) + "\n";
+}
+
+std::string manifestConflict(const std::string& existing, const std::string& fresh) {
+  ordered_json before, now = ordered_json::parse(fresh);
+  try {
+    before = ordered_json::parse(existing);
+    if (before.at("root_seed") != now.at("root_seed")) return "root_seed differs";
+    for (const char* key : {"agent_parameters", "scenario_parameters"})
+      if (auto d = firstDifference(before.at(key), now.at(key)); !d.empty()) return std::string(key) + ": " + d;
+    if (auto d = firstDifference(mazeHashes(before), mazeHashes(now)); !d.empty()) return "maze file " + d;
+    if (before.at("plan").at("chunk_seeds") != now.at("plan").at("chunk_seeds")) return "chunk_seeds differs";
+  } catch (const nlohmann::json::exception&) {
+    return "its manifest.json is not a sweep manifest";
+  }
+  return "";
+}
+
+SweepSummary runSweep(const Plan& plan, const SweepOptions& o, const SweepProgressFn& progress,
+                      const SweepNoticeFn& notice) {
+  const auto pairs = plan.pairs();
+  const auto jobs = shardJobs(pairs.size(), o.seeds, plan.chunkSeeds, o.shard);
+  // Every pair is resolved before anything runs, so a bad --set fails at once, not hours in.
+  std::vector<ResolvedPair> resolved;
+  for (const auto& pair : pairs) {
+    RunConfig config = resolveRun(o.specDir, pair.scenario, pair.agent, o.sets);
+    Scenario scenario = buildScenario(config.scenario);
+    resolved.push_back({std::move(config), std::move(scenario), pairDir(o.out, pair)});
+  }
+  SweepSummary summary;
+  summary.chunks = jobs.size();
+  std::vector<bool> used(pairs.size(), false);
+  SweepProgress state;
+  state.chunksTotal = jobs.size();
+  for (const auto& job : jobs) {
+    state.seedsTotal += job.seeds.count();
+    if (used[job.pair]) continue;
+    used[job.pair] = true;
+    ++summary.pairs;
+    const auto& p = resolved[job.pair];
+    std::error_code ec;
+    fs::create_directories(p.folder + "/chunks", ec);
+    if (ec) throw InputError("--out " + o.out + ": cannot create " + p.folder + "/chunks: " + ec.message());
+    claimFolder(plan, o, p);
+  }
+
+  std::optional<std::chrono::steady_clock::time_point> start;
+  auto report = [&] {
+    if (start) state.seconds = secondsSince(*start);
+    if (progress) progress(state);
+  };
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const auto& job = jobs[i];
+    const auto& p = resolved[job.pair];
+    const std::string path = p.folder + "/chunks/" + chunkFileName(job.seeds);
+    if (const auto text = readIfPresent(path)) {
+      const ChunkSpec spec{p.config.scenario.name, p.config.agent.name, job.seeds, p.config.scenario.epochs};
+      const std::string problem = chunkProblem(*text, spec);
+      if (problem.empty()) {
+        ++summary.found;
+        ++state.chunksDone;
+        state.seedsDone += job.seeds.count();
+        report();
+        continue;
+      }
+      if (notice) notice(path + ": " + problem + "; computing it again");
+    }
+    if (!start) start = std::chrono::steady_clock::now();
+    const std::uint64_t doneBefore = state.seedsDone, computedBefore = state.seedsComputed;
+    const ProgressFn seedProgress = [&](std::uint64_t done, std::uint64_t) {
+      state.seedsDone = doneBefore + done;
+      state.seedsComputed = computedBefore + done;
+      report();
+    };
+    const auto results = runSeeds(p.scenario, p.config.agent, p.config.rootSeed, job.seeds, o.threads, seedProgress);
+    writeFileAtomic(path, epochsCsv(p.scenario, p.config.agent, results));
+    ++state.chunksDone;
+    ++summary.computed;
+    report();
+    if (o.stopAfterChunks != 0 && summary.computed == o.stopAfterChunks && i + 1 < jobs.size()) {
+      summary.stopped = true;
+      break;
+    }
+  }
+  summary.seedsComputed = state.seedsComputed;
+  summary.seconds = start ? secondsSince(*start) : 0;
+  return summary;
+}
+
+}  // namespace twofacets

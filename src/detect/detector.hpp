@@ -4,6 +4,9 @@
 // whether the latest `window` of them departs from what came before.
 #include <cstdint>
 #include <span>
+#include <algorithm>
+#include <cstdint>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -46,9 +49,15 @@ class Detector {
   Detector(std::size_t pairs, const DetectorParams& p);
   // D1: records the observation of pair p (the step's target and the Q before its update) and,
   // if testNow and the pair has a full sample, tests it. True means a change was detected.
-  bool observe(std::size_t p, double target, double qBefore, bool testNow);
+  bool observe(std::size_t p, double target, double qBefore, bool testNow) {
+    return params_.test == DetectorTest::Calibrated ? observeAs<DetectorTest::Calibrated>(p, target, qBefore, testNow)
+                                                    : observeAs<DetectorTest::AsPrinted>(p, target, qBefore, testNow);
+  }
+  // The same, for a loop that knows the test at compile time (it must be params.test).
+  template <DetectorTest kTest>
+  bool observeAs(std::size_t p, double target, double qBefore, bool testNow);
   // D5: forgets the observations of one pair, or of all pairs.
-  void clear(std::size_t p);
+  void clear(std::size_t p) { slots_[p] = Slot{}; }
   void clearAll();
   // Observations the test needs: window + memory (calibrated) or window (as printed).
   int sampleSize() const { return capacity_; }
@@ -56,14 +65,48 @@ class Detector {
   std::vector<double> history(std::size_t p) const;
 
  private:
+  // Per pair, a ring of capacity_ observations stored twice (slot i and i + capacity_), so the
+  // full sample, oldest first, is always the contiguous run starting at head: no copy.
+  struct Slot {
+    std::int32_t count = 0;  // observations held, <= capacity_
+    std::int32_t head = 0;   // next slot to write
+    std::int32_t same = 0;   // the latest observations equal to each other (finite), <= capacity_
+  };
   DetectorParams params_;
   int capacity_;
   double critical_ = 0;  // t_{k+m-2, 1-alpha/2}
   double zHalf_ = 0;     // Phi^-1(alpha/2)
-  std::vector<double> buffer_;       // pairs * capacity_
-  std::vector<std::int32_t> count_;  // observations held, <= capacity_
-  std::vector<std::int32_t> head_;   // next slot to write
-  std::vector<double> scratch_;
+  // D2-D3 on capacity_ equal finite observations: pooledT gives t = 0 and pooled variance 0
+  // for any such sample (every deviation from the first value is exactly 0), so the decision is
+  // this constant, computed once by the same functions.
+  bool identicalRejects_ = false;
+  std::vector<double> buffer_;  // pairs * 2 * capacity_
+  std::vector<Slot> slots_;
 };
+
+template <DetectorTest kTest>
+inline bool Detector::observeAs(std::size_t p, double target, double qBefore, bool testNow) {
+  const auto cap = static_cast<std::size_t>(capacity_);
+  double* ring = buffer_.data() + p * 2 * cap;
+  Slot& slot = slots_[p];
+  const double o = kTest == DetectorTest::Calibrated ? target : target - qBefore;
+  const auto head = static_cast<std::size_t>(slot.head);
+  // o - latest == 0 holds exactly when both are finite and equal (never for inf or NaN).
+  slot.same = slot.count > 0 && o - ring[head + cap - 1] == 0.0 ? std::min(slot.same + 1, capacity_) : 1;
+  ring[head] = o;
+  ring[head + cap] = o;
+  slot.head = slot.head + 1 == capacity_ ? 0 : slot.head + 1;
+  if (slot.count < capacity_) ++slot.count;
+  if (!testNow || slot.count < capacity_) return false;
+  // Full ring: the oldest observation sits at head, the sample is ring[head, head + cap).
+  const std::span<const double> all(ring + slot.head, cap);
+  if constexpr (kTest == DetectorTest::AsPrinted) {
+    return printedTest(all, zHalf_).rejects;  // D4
+  } else {
+    if (slot.same == capacity_) return identicalRejects_;
+    const auto m = static_cast<std::size_t>(params_.memory);
+    return calibratedRejects(pooledT(all.first(m), all.subspan(m)), critical_, params_.zeroVariance);  // D2-D3
+  }
+}
 
 }  // namespace twofacets

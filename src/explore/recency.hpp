@@ -36,6 +36,33 @@ class Recency {
   // X3: at the end of an epoch (also a capped one).
   void endEpoch();
 
+  // The same for the hot loop, with the scope known at compile time (it must be the scope the
+  // table was built with). X1: qp[a] = q[a] + weight * R(s, a) for every action, with R(s, a)
+  // exactly value(s, a).
+  template <RecencyScope kScope>
+  void addBonus(int s, const double* q, double weight, double* qp) {
+    if (rowEpoch_[static_cast<std::size_t>(s)] != epoch_) [[unlikely]]
+      refresh(s);
+    const auto base = static_cast<std::size_t>(s * kActions);
+    for (std::size_t a = 0; a < kActions; ++a) {
+      const std::int64_t n = kScope == RecencyScope::Global ? clock_ - stamp_[base + a] : stamp_[base + a];
+      qp[a] = q[a] + weight * (d_[base + a] + static_cast<double>(n));
+    }
+  }
+  // X2, after addBonus(s, ...) in the same step (the row is current).
+  template <RecencyScope kScope>
+  void chooseCurrent(int s, int a) {
+    const auto base = static_cast<std::size_t>(s * kActions);
+    if constexpr (kScope == RecencyScope::Global) {
+      ++clock_;
+      stamp_[base + static_cast<std::size_t>(a)] = clock_;
+    } else {
+      for (std::size_t b = 0; b < kActions; ++b) ++stamp_[base + b];
+      stamp_[base + static_cast<std::size_t>(a)] = 0;
+    }
+    d_[base + static_cast<std::size_t>(a)] = 0.0;
+  }
+
  private:
   void refresh(int s);
   RecencyScope scope_;

@@ -46,8 +46,21 @@ double estimationError(const QTable& q, const std::vector<PathCell>& path, const
   return e;
 }
 
-std::vector<EpochRecord> runSeed(const Scenario& scenario, const AgentParams& agent, Rng rng,
-                                 const TraceSink* trace) {
+namespace {
+
+// What the epoch loop is specialised on, so that switched-off parts cost nothing per step:
+// RBE, DAE and RB-DAE are the same loop with the recency bonus and/or the detector on.
+enum class RecencyMode { Off, Global, State };
+enum class DetectorMode { Off, Calibrated, AsPrinted };
+
+template <RecencyMode kRecency, DetectorMode kDetector, bool kTrace>
+std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams& agent, Rng& rng,
+                                     const TraceSink* trace) {
+  constexpr bool kUseRecency = kRecency != RecencyMode::Off;
+  constexpr bool kUseDetector = kDetector != DetectorMode::Off;
+  constexpr RecencyScope kScope = kRecency == RecencyMode::State ? RecencyScope::State : RecencyScope::Global;
+  constexpr DetectorTest kTest = kDetector == DetectorMode::AsPrinted ? DetectorTest::AsPrinted : DetectorTest::Calibrated;
+
   const auto& sp = scenario.params;
   const int states = scenario.phases.front().env.states();
   std::vector<std::vector<double>> vstar;
@@ -55,11 +68,16 @@ std::vector<EpochRecord> runSeed(const Scenario& scenario, const AgentParams& ag
 
   QTable q = initialQ(states, agent.qInit, rng);  // L1
   std::optional<Recency> recency;
-  if (agent.recency.enabled) recency.emplace(states, agent.recency.scope, agent.recency.decay);
+  if constexpr (kUseRecency) recency.emplace(states, agent.recency.scope, agent.recency.decay);
   std::optional<Detector> detector;
-  if (agent.detector.enabled) detector.emplace(q.q.size(), agent.detector);
+  if constexpr (kUseDetector) detector.emplace(q.q.size(), agent.detector);
   const auto& sched = agent.temperature;
   const double weight = agent.recency.weight;
+  const bool testAlways = agent.detector.when == DetectWhen::Always;
+  const double gamma = agent.gamma;
+  const Rewards rewards = sp.rewards;
+  double* const qv = q.q.data();
+  BoltzmannMemo memo(kUseRecency ? 0 : states);  // B1 without the bonus: rows recur unchanged
 
   double t = sched.t0;
   double rate = agent.rate.initial;
@@ -74,50 +92,81 @@ std::vector<EpochRecord> runSeed(const Scenario& scenario, const AgentParams& ag
     int steps = 0, detections = 0;
     bool reached = false;
     while (steps < sp.cap) {
+      const double* row = qv + QTable::pair(s, 0);
       // B1 on Q' = Q + w R (X1), then X2 and B2: Fig. 7 steps 6-7.
-      std::array<double, kActions> qp;
-      const auto row = q.row(s);
-      std::copy(row.begin(), row.end(), qp.begin());
-      if (recency) {
-        const auto r = recency->row(s);
-        for (std::size_t a = 0; a < kActions; ++a) qp[a] += weight * r[a];
+      int a;
+      if constexpr (kUseRecency) {
+        std::array<double, kActions> qp;
+        recency->template addBonus<kScope>(s, row, weight, qp.data());  // X1
+        a = sampleBoltzmannFast(qp.data(), t, rng);                      // B1
+        recency->template chooseCurrent<kScope>(s, a);                   // X2
+      } else {
+        a = chooseBoltzmann(memo.row(s, row, t), rng);  // B1
       }
       const double drawnAt = t;
-      const int a = sampleBoltzmann(std::span<const double, kActions>(qp), t, rng);
-      if (recency) recency->choose(s, a);
-      t = nextTemperature(t, sched);
+      t = nextTemperature(t, sched);  // B2
       ++steps;
       // E2, L2-L3: Fig. 7 step 8.
-      const Transition tr = env.step(s, a);
-      const double target = stepTarget(q, s, tr, sp.rewards, agent.gamma);
-      double& qa = q.at(s, a);
+      const Transition tr = env.step(s, a);                               // E2
+      const double target = stepTargetFast(qv, tr, rewards, gamma);       // L2
+      double& qa = qv[QTable::pair(s, a)];
       const double before = qa;
-      // D1: Fig. 7 steps 8-12; the test runs on this step's temperature after its decrease.
-      const bool testNow = agent.detector.when == DetectWhen::Always || atFloor(t, sched);
-      const bool detected = detector && detector->observe(QTable::pair(s, a), target, before, testNow);
-      qa = blend(before, target, rate);
-      rate = nextRate(rate, agent.rate);  // L4
-      if (detected) {                     // D5
-        ++detections;
-        t = sched.t0;
-        if (agent.detector.resetRate) rate = agent.rate.initial;
-        if (agent.detector.clear == DetectClear::Pair) detector->clear(QTable::pair(s, a));
-        else if (agent.detector.clear == DetectClear::All) detector->clearAll();
+      bool detected = false;
+      if constexpr (kUseDetector) {
+        // D1: Fig. 7 steps 8-12; the test runs on this step's temperature after its decrease.
+        const bool testNow = testAlways || atFloor(t, sched);
+        detected = detector->template observeAs<kTest>(QTable::pair(s, a), target, before, testNow);
       }
-      if (trace) (*trace)({epoch, steps, s, a, tr.kind, drawnAt, target, detected});
+      qa = blend(before, target, rate);  // L3
+      rate = nextRate(rate, agent.rate);  // L4
+      if constexpr (kUseDetector) {
+        if (detected) [[unlikely]] {  // D5
+          ++detections;
+          t = sched.t0;
+          if (agent.detector.resetRate) rate = agent.rate.initial;
+          if (agent.detector.clear == DetectClear::Pair) detector->clear(QTable::pair(s, a));
+          else if (agent.detector.clear == DetectClear::All) detector->clearAll();
+        }
+      }
+      if constexpr (kTrace) (*trace)({epoch, steps, s, a, tr.kind, drawnAt, target, detected});
       s = tr.next;
       if (tr.kind == StepKind::Goal) {
         reached = true;
         break;
       }
     }
-    if (recency) recency->endEpoch();  // X3
+    if constexpr (kUseRecency) recency->endEpoch();  // X3
     if (reached || sp.cappedCounts) ++counted;
     const auto phaseIndex = static_cast<std::size_t>(&phase - scenario.phases.data());
     out.push_back({epoch, static_cast<int>(phaseIndex), steps, reached,
                    estimationError(q, phase.path, vstar[phaseIndex]), detections, t, rate});
   }
   return out;
+}
+
+template <RecencyMode kRecency, DetectorMode kDetector>
+std::vector<EpochRecord> withTrace(const Scenario& scenario, const AgentParams& agent, Rng& rng,
+                                   const TraceSink* trace) {
+  if (trace != nullptr) return runSeedLoop<kRecency, kDetector, true>(scenario, agent, rng, trace);
+  return runSeedLoop<kRecency, kDetector, false>(scenario, agent, rng, nullptr);
+}
+
+template <RecencyMode kRecency>
+std::vector<EpochRecord> withDetector(const Scenario& scenario, const AgentParams& agent, Rng& rng,
+                                      const TraceSink* trace) {
+  if (!agent.detector.enabled) return withTrace<kRecency, DetectorMode::Off>(scenario, agent, rng, trace);
+  if (agent.detector.test == DetectorTest::AsPrinted)
+    return withTrace<kRecency, DetectorMode::AsPrinted>(scenario, agent, rng, trace);
+  return withTrace<kRecency, DetectorMode::Calibrated>(scenario, agent, rng, trace);
+}
+
+}  // namespace
+
+std::vector<EpochRecord> runSeed(const Scenario& scenario, const AgentParams& agent, Rng rng,
+                                 const TraceSink* trace) {
+  if (!agent.recency.enabled) return withDetector<RecencyMode::Off>(scenario, agent, rng, trace);
+  if (agent.recency.scope == RecencyScope::State) return withDetector<RecencyMode::State>(scenario, agent, rng, trace);
+  return withDetector<RecencyMode::Global>(scenario, agent, rng, trace);
 }
 
 }  // namespace twofacets

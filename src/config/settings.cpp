@@ -79,6 +79,8 @@ void Settings::overlay(const Settings& upper) {
       throw InputError(setting.origin + ": key '" + key + "' must be a " +
                        toml::stringize(it->second.value.type()));
     it->second = setting;
+    // A whole number written for a decimal key stays a decimal key (for --set and manifests).
+    if (numeric) it->second.value = static_cast<double>(setting.value.as_integer());
   }
 }
 

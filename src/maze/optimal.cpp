@@ -40,11 +40,17 @@ double optimalValueAtDistance(int d, const Rewards& r, double gamma) {
 std::vector<double> optimalValues(const Maze& m, const Rewards& r, double gamma) {
   const auto dist = distancesFrom(m, m.goal);
   std::vector<double> v(static_cast<std::size_t>(m.size()), 0.0);
-  const double stuck = std::max(r.move, r.bump) / (1.0 - gamma);
   for (int s = 0; s < m.size(); ++s) {
     const int d = dist[static_cast<std::size_t>(s)];
     if (s == m.goal || !m.isFree(s)) continue;
-    v[static_cast<std::size_t>(s)] = d == kUnreachable ? stuck : optimalValueAtDistance(d, r, gamma);
+    if (d != kUnreachable) {
+      v[static_cast<std::size_t>(s)] = optimalValueAtDistance(d, r, gamma);
+      continue;
+    }
+    // Cut off from the goal: bump forever, or move forever if the cell has a free neighbour.
+    bool canMove = false;
+    for (int a = 0; a < kActions; ++a) canMove = canMove || neighbour(m, s, a) >= 0;
+    v[static_cast<std::size_t>(s)] = (canMove ? std::max(r.move, r.bump) : r.bump) / (1.0 - gamma);
   }
   return v;
 }

@@ -20,7 +20,8 @@ int shortestPathLength(const Maze& m);  // kUnreachable if unsolvable
 // M3: V*(s) for a cell at distance d >= 1 from the goal: sum_{i<d-1} gamma^i r_move +
 // gamma^(d-1) r_goal. Exact when a shortest route is optimal (Rewards validated so).
 double optimalValueAtDistance(int d, const Rewards& r, double gamma);
-// V* of every cell; cells that cannot reach the goal get max(r_move, r_bump) / (1 - gamma);
+// V* of every cell; cells that cannot reach the goal get max(r_move, r_bump) / (1 - gamma), or
+// r_bump / (1 - gamma) if they have no free neighbour;
 // the goal and blocks get 0 (never read: the goal is terminal, blocks are never occupied).
 std::vector<double> optimalValues(const Maze& m, const Rewards& r, double gamma);
 

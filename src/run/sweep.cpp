@@ -37,16 +37,16 @@ std::vector<SeedResult> runSeeds(const Scenario& scenario, const AgentParams& ag
                                  const ProgressFn& progress) {
   const std::uint64_t n = seeds.count();
   std::vector<SeedResult> out(n);
-  std::atomic<std::uint64_t> next{0}, done{0};
+  std::atomic<std::uint64_t> next{0};
+  std::uint64_t done = 0;
   std::mutex progressLock;
   auto worker = [&] {
     for (std::uint64_t i; (i = next.fetch_add(1)) < n;) {
       const std::uint64_t seed = seeds.first + i;
       out[i] = {seed, runSeed(scenario, agent, makeStream(rootSeed, scenario.params.name, agent.name, seed))};
-      const std::uint64_t d = done.fetch_add(1) + 1;
       if (progress) {
-        std::lock_guard lock(progressLock);
-        progress(d, n);
+        std::lock_guard lock(progressLock);  // counted under the lock: reports arrive in order
+        progress(++done, n);
       }
     }
   };

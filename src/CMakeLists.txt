@@ -8,6 +8,12 @@ add_library(twofacets_core
   run/runner.cpp run/sweep.cpp run/output.cpp)
 target_sources(twofacets_core PRIVATE run/plan.cpp run/chunks.cpp run/sweep_job.cpp run/merge.cpp)
 add_library(twofacets::core ALIAS twofacets_core)
+target_sources(twofacets_core PRIVATE
+  stats/descriptive.cpp stats/t_tests.cpp stats/rank_sum.cpp stats/mann_whitney.cpp stats/wilcoxon.cpp
+  stats/holm.cpp stats/bootstrap.cpp stats/clopper_pearson.cpp stats/resampled_location.cpp stats/location_bootstrap.cpp
+  claims/claim.cpp claims/claims_file.cpp claims/epochs_table.cpp claims/per_seed.cpp claims/claim_test.cpp
+  claims/verdict.cpp claims/power.cpp claims/aa.cpp claims/parallel.cpp claims/evaluate.cpp claims/report.cpp
+  claims/curves.cpp claims/root_seed.cpp)
 add_dependencies(twofacets_core twofacets_version_info)
 target_compile_features(twofacets_core PUBLIC cxx_std_20)
 target_include_directories(twofacets_core PUBLIC
@@ -20,5 +26,6 @@ target_link_libraries(twofacets_core
 
 add_executable(twofacets cli/main.cpp cli/run_command.cpp cli/maze_command.cpp)
 target_sources(twofacets PRIVATE cli/sweep_command.cpp cli/merge_command.cpp)
+target_sources(twofacets PRIVATE cli/claims_command.cpp cli/aa_command.cpp cli/curves_command.cpp)
 target_link_libraries(twofacets PRIVATE twofacets::core CLI11::CLI11 twofacets::warnings)
 set_target_properties(twofacets PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -2,7 +2,7 @@
 # fixtures in data/golden, and the command-line tests in cli_test.sh.
 set(TWOFACETS_UNIT_TESTS
   rng maze optimal constraints environment boltzmann temperature q_update recency
-  detector statistics settings params runner sweep output golden)
+  detector statistics settings params runner sweep output golden spec_register)
 foreach(area IN LISTS TWOFACETS_UNIT_TESTS)
   twofacets_add_test(${area}_test unit ${area}_test.cpp)
   target_include_directories(${area}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,5 +13,12 @@ Action addRun(CLI::App& app, const std::vector<std::string>& argv);
 Action addMaze(CLI::App& app);
 Action addSweep(CLI::App& app, const std::vector<std::string>& argv);
 Action addMerge(CLI::App& app);
+Action addClaims(CLI::App& app);
+Action addAa(CLI::App& app);
+Action addCurves(CLI::App& app);
+// Shared by claims, aa and curves (defined in claims_command.cpp): --threads 0 means all cores;
+// the folder of an output file is created if missing.
+int resolveThreads(int threads, const std::string& flag);
+void createParentFolder(const std::string& file, const std::string& flag);
 
 }  // namespace twofacets::cli

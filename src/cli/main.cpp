@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   cli::Action maze = cli::addMaze(app);
   cli::Action sweep = cli::addSweep(app, args);
   cli::Action merge = cli::addMerge(app);
+  cli::Action claimsAction = cli::addClaims(app);
+  cli::Action aaAction = cli::addAa(app);
+  cli::Action curvesAction = cli::addCurves(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -36,6 +39,9 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("maze")) return maze();
     if (app.got_subcommand("sweep")) return sweep();
     if (app.got_subcommand("merge")) return merge();
+    if (app.got_subcommand("claims")) return claimsAction();
+    if (app.got_subcommand("aa")) return aaAction();
+    if (app.got_subcommand("curves")) return curvesAction();
   } catch (const InputError& e) {
     std::cerr << "twofacets: " << e.what() << "\n";
     return 2;

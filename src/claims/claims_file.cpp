@@ -1,0 +1,245 @@
+#include "claims/claims_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include <toml.hpp>
+
+#include "core/error.hpp"
+#include "run/output.hpp"
+
+namespace twofacets::claims {
+namespace {
+
+std::string where(const toml::value& v, const std::string& file) {
+  const auto loc = v.location();
+  return file + ":" + std::to_string(loc.line()) + ":" + std::to_string(loc.column());
+}
+
+// The first line of a toml11 message, which otherwise spans several lines with a drawing.
+std::string firstLine(const std::string& s) {
+  auto line = s.substr(0, s.find('\n'));
+  const auto p = line.find("] ");
+  if (line.rfind("[error", 0) == 0 && p != std::string::npos) line = line.substr(p + 2);
+  return line;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// One TOML table with a fixed set of allowed keys: reads values with their types and ranges,
+// and names the file:line:col of the offending value (or of the table, for a missing key).
+class Table {
+ public:
+  Table(const toml::value& table, std::string file, std::string context, std::vector<std::string> allowed)
+      : table_(table), file_(std::move(file)), context_(std::move(context)) {
+    std::vector<std::string> keys;
+    for (const auto& [k, v] : table.as_table()) keys.push_back(k);
+    std::sort(keys.begin(), keys.end());
+    for (const auto& k : keys)
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
+        fail(table.at(k), "unknown key '" + k + "' (allowed: " + joined(allowed) + ")");
+  }
+
+  bool has(const std::string& key) const { return table_.contains(key); }
+  const toml::value& at(const std::string& key) const {
+    if (!has(key)) fail(table_, "missing key '" + key + "'");
+    return table_.at(key);
+  }
+  [[noreturn]] void fail(const toml::value& v, const std::string& why) const {
+    throw InputError(where(v, file_) + ": " + context_ + why);
+  }
+  std::string location() const { return where(table_, file_); }
+
+  std::string text(const std::string& key) const {
+    const auto& v = at(key);
+    if (!v.is_string()) fail(v, "key '" + key + "' must be a string");
+    return v.as_string().str;
+  }
+  std::string optionalText(const std::string& key) const { return has(key) ? text(key) : ""; }
+  std::string choice(const std::string& key, const std::vector<std::string>& options) const {
+    const std::string s = text(key);
+    if (std::find(options.begin(), options.end(), s) == options.end())
+      fail(at(key), "key '" + key + "' must be one of " + joined(options) + " (got '" + s + "')");
+    return s;
+  }
+  double number(const std::string& key) const {
+    const auto& v = at(key);
+    double d = 0.0;
+    if (v.is_floating()) d = v.as_floating();
+    else if (v.is_integer()) d = static_cast<double>(v.as_integer());
+    else fail(v, "key '" + key + "' must be a number");
+    if (!std::isfinite(d)) fail(v, "key '" + key + "' must be finite");
+    return d;
+  }
+  long long integer(const std::string& key) const {
+    const auto& v = at(key);
+    if (!v.is_integer()) fail(v, "key '" + key + "' must be a whole number");
+    return v.as_integer();
+  }
+  void forbid(const std::string& key, const std::string& why) const {
+    if (has(key)) fail(at(key), "key '" + key + "' " + why);
+  }
+
+ private:
+  const toml::value& table_;
+  std::string file_;
+  std::string context_;
+};
+
+Family readFamily(const toml::value& root, const std::string& file) {
+  if (!root.contains("family")) throw InputError(file + ":1:1: missing table [family]");
+  const auto& v = root.at("family");
+  if (!v.is_table()) throw InputError(where(v, file) + ": 'family' must be a table");
+  const Table t(v, file, "[family]: ", {"alpha", "bootstrap", "confidence"});
+  Family f;
+  f.alpha = t.number("alpha");
+  if (!(f.alpha > 0.0 && f.alpha < 1.0)) t.fail(t.at("alpha"), "alpha must be in (0, 1)");
+  const long long b = t.integer("bootstrap");
+  if (b < 100 || b > 10'000'000) t.fail(t.at("bootstrap"), "bootstrap must be in [100, 10000000]");
+  f.bootstrap = static_cast<std::uint64_t>(b);
+  f.confidence = t.number("confidence");
+  if (!(f.confidence > 0.0 && f.confidence < 1.0))
+    t.fail(t.at("confidence"), "confidence must be in (0, 1)");
+  return f;
+}
+
+EpochWindow readWindow(const toml::value& w, const Table& t) {
+  if (!w.is_array() || w.as_array().size() != 2 || !w.as_array()[0].is_integer() ||
+      !w.as_array()[1].is_integer())
+    t.fail(w, "each window must be [first, last], two whole numbers");
+  const long long a = w.as_array()[0].as_integer(), b = w.as_array()[1].as_integer();
+  if (a < 1 || b < a || b > 1'000'000) t.fail(w, "a window [first, last] needs 1 <= first <= last");
+  return {static_cast<int>(a), static_cast<int>(b)};
+}
+
+bool validId(const std::string& id) {
+  if (id.empty()) return false;
+  return std::all_of(id.begin(), id.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == '.';
+  });
+}
+
+Claim readClaim(const toml::value& v, const std::string& file, std::size_t index) {
+  if (!v.is_table()) throw InputError(where(v, file) + ": each claim must be a [[claim]] table");
+  std::string context = "claim " + std::to_string(index + 1) + ": ";
+  if (v.contains("id") && v.at("id").is_string()) context = "claim " + v.at("id").as_string().str + ": ";
+  const Table t(v, file, context,
+                {"id", "figure", "section", "quote", "statement", "scenario", "metric", "summary",
+                 "windows", "kind", "agents", "direction", "threshold", "min_effect", "test",
+                 "test_reason", "optimal_steps", "tolerance", "run_length"});
+  Claim c;
+  c.where = t.location();
+  c.id = t.text("id");
+  if (!validId(c.id)) t.fail(t.at("id"), "id must be letters, digits, '_', '-' or '.'");
+  c.figure = t.optionalText("figure");
+  c.section = t.optionalText("section");
+  c.quote = t.optionalText("quote");
+  c.testReason = t.optionalText("test_reason");
+  c.statement = t.text("statement");
+  if (c.statement.empty()) t.fail(t.at("statement"), "statement must not be empty");
+  c.scenario = t.choice("scenario", {"S1", "S2"});
+
+  const std::string metric = t.choice("metric", {"steps", "estimation_error", "capped"});
+  c.metric = metric == "steps" ? Metric::steps : metric == "capped" ? Metric::capped : Metric::estimationError;
+  const std::string summary = t.choice("summary", {"mean", "change", "adaptation_epoch"});
+  c.summary = summary == "mean" ? Summary::mean : summary == "change" ? Summary::change : Summary::adaptationEpoch;
+
+  const auto& windows = t.at("windows");
+  if (!windows.is_array()) t.fail(windows, "windows must be an array of [first, last] pairs");
+  for (const auto& w : windows.as_array()) c.windows.push_back(readWindow(w, t));
+  const std::size_t wanted = c.summary == Summary::change ? 2 : 1;
+  if (c.windows.size() != wanted)
+    t.fail(windows, "summary '" + summary + "' needs " + std::to_string(wanted) + " window" +
+                        (wanted == 1 ? "" : "s") + ", got " + std::to_string(c.windows.size()));
+
+  const std::string kind = t.choice("kind", {"compare", "threshold", "within"});
+  c.kind = kind == "compare" ? Kind::compare : kind == "threshold" ? Kind::threshold : Kind::within;
+  const auto& agents = t.at("agents");
+  if (!agents.is_array()) t.fail(agents, "agents must be an array of preset names");
+  for (const auto& a : agents.as_array()) {
+    if (!a.is_string() || a.as_string().str.empty() || a.as_string().str.find('/') != std::string::npos)
+      t.fail(a, "each agent must be a preset name (a non-empty string without '/')");
+    c.agents.push_back(a.as_string().str);
+  }
+  const std::size_t agentsWanted = c.kind == Kind::compare ? 2 : 1;
+  if (c.agents.size() != agentsWanted)
+    t.fail(agents, "kind '" + kind + "' needs " + std::to_string(agentsWanted) + " agent" +
+                       (agentsWanted == 1 ? "" : "s") + ", got " + std::to_string(c.agents.size()));
+  if (c.kind == Kind::compare && c.agents[0] == c.agents[1]) t.fail(agents, "the two agents must differ");
+  if (c.kind == Kind::within && c.summary != Summary::change)
+    t.fail(t.at("summary"), "kind 'within' needs summary 'change'");
+
+  c.direction = t.choice("direction", {"greater", "less"}) == "greater" ? Direction::greater : Direction::less;
+  if (c.kind == Kind::threshold) c.threshold = t.number("threshold");
+  else t.forbid("threshold", "applies to kind 'threshold' only");
+  if (t.has("min_effect")) {
+    c.minEffect = t.number("min_effect");
+    if (c.minEffect < 0.0) t.fail(t.at("min_effect"), "min_effect must be >= 0 (it applies in the claimed direction)");
+  }
+  if (c.kind == Kind::compare) {
+    c.test = t.choice("test", {"welch", "mann-whitney"}) == "welch" ? Test::welch : Test::mannWhitney;
+  } else {
+    c.test = t.choice("test", {"t", "wilcoxon"}) == "t" ? Test::t : Test::wilcoxon;
+  }
+
+  if (c.summary == Summary::adaptationEpoch) {
+    if (c.metric != Metric::steps) t.fail(t.at("metric"), "summary 'adaptation_epoch' needs metric 'steps'");
+    const long long opt = t.integer("optimal_steps");
+    if (opt < 1 || opt > 1'000'000) t.fail(t.at("optimal_steps"), "optimal_steps must be >= 1");
+    c.optimalSteps = static_cast<int>(opt);
+    c.tolerance = t.number("tolerance");
+    if (c.tolerance < 1.0) t.fail(t.at("tolerance"), "tolerance must be >= 1");
+    const long long run = t.integer("run_length");
+    const long long span = c.windows[0].last - c.windows[0].first + 1;
+    if (run < 1 || run > span) t.fail(t.at("run_length"), "run_length must be in [1, the window's length]");
+    c.runLength = static_cast<int>(run);
+  } else {
+    for (const char* key : {"optimal_steps", "tolerance", "run_length"})
+      t.forbid(key, "applies to summary 'adaptation_epoch' only");
+  }
+  return c;
+}
+
+}  // namespace
+
+ClaimsFile readClaimsFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the claims file");
+  toml::value root;
+  try {
+    root = toml::parse(in, path);
+  } catch (const toml::exception& e) {
+    const auto loc = e.location();
+    throw InputError(path + ":" + std::to_string(loc.line()) + ":" + std::to_string(loc.column()) +
+                     ": " + firstLine(e.what()));
+  } catch (const std::exception& e) {
+    throw InputError(path + ": " + firstLine(e.what()));
+  }
+  {
+    const Table top(root, path, "", {"family", "claim"});
+    (void)top;
+  }
+  ClaimsFile f;
+  f.path = path;
+  f.sha256 = sha256File(path);
+  f.family = readFamily(root, path);
+  if (!root.contains("claim") || !root.at("claim").is_array() || root.at("claim").as_array().empty())
+    throw InputError(path + ":1:1: no [[claim]] tables");
+  std::set<std::string> ids;
+  const auto& list = root.at("claim").as_array();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Claim c = readClaim(list[i], path, i);
+    if (!ids.insert(c.id).second) throw InputError(where(list[i].at("id"), path) + ": duplicate claim id '" + c.id + "'");
+    f.claims.push_back(std::move(c));
+  }
+  return f;
+}
+
+}  // namespace twofacets::claims

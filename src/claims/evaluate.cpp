@@ -1,0 +1,142 @@
+#include "claims/evaluate.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <iterator>
+
+#include "claims/parallel.hpp"
+#include "claims/per_seed.hpp"
+#include "core/error.hpp"
+#include "stats/descriptive.hpp"
+#include "stats/holm.hpp"
+#include "stats/location_bootstrap.hpp"
+
+namespace twofacets::claims {
+
+const EpochTable& TableCache::get(const std::string& scenario, const std::string& agent) {
+  const std::string path = epochsPath(dir_, scenario, agent);
+  auto it = tables_.find(path);
+  if (it == tables_.end()) it = tables_.emplace(path, readEpochTable(path, scenario, agent)).first;
+  return it->second;
+}
+
+void TableCache::preload(const std::vector<Claim>& claims, int threads) {
+  std::vector<std::pair<std::string, std::string>> wanted;  // in order of first use
+  for (const auto& c : claims)
+    for (const auto& a : c.agents) {
+      const std::pair<std::string, std::string> key{c.scenario, a};
+      if (!tables_.count(epochsPath(dir_, c.scenario, a)) &&
+          std::find(wanted.begin(), wanted.end(), key) == wanted.end())
+        wanted.push_back(key);
+    }
+  std::vector<EpochTable> read(wanted.size());
+  forEachIndex(wanted.size(), threads, [&](std::size_t i) {
+    read[i] = readEpochTable(epochsPath(dir_, wanted[i].first, wanted[i].second), wanted[i].first, wanted[i].second);
+  });
+  for (auto& t : read) {
+    const std::string path = t.path;
+    tables_.emplace(path, std::move(t));
+  }
+}
+
+std::map<std::string, std::string> TableCache::hashes() const {
+  std::map<std::string, std::string> out;
+  for (const auto& [path, table] : tables_) out[path] = table.sha256;
+  return out;
+}
+
+namespace {
+
+std::string seedSetDifference(const GroupSummary& a, const GroupSummary& b) {
+  std::vector<std::uint64_t> onlyA, onlyB;
+  std::set_difference(a.seeds.begin(), a.seeds.end(), b.seeds.begin(), b.seeds.end(), std::back_inserter(onlyA));
+  std::set_difference(b.seeds.begin(), b.seeds.end(), a.seeds.begin(), a.seeds.end(), std::back_inserter(onlyB));
+  auto some = [](const std::vector<std::uint64_t>& s) {
+    return s.empty() ? std::string("none") : std::to_string(s.size()) + " (first " + std::to_string(s.front()) + ")";
+  };
+  return "seeds only in " + a.agent + ": " + some(onlyA) + ", only in " + b.agent + ": " + some(onlyB);
+}
+
+}  // namespace
+
+std::vector<GroupSummary> claimGroups(const Claim& claim, TableCache& cache) {
+  std::vector<GroupSummary> groups;
+  for (const auto& agent : claim.agents) {
+    const EpochTable& t = cache.get(claim.scenario, agent);
+    GroupSummary g;
+    g.agent = agent;
+    g.file = t.path;
+    g.seeds = t.seeds;
+    g.values = perSeedSummaries(t, claim);
+    const std::size_t minimum = claim.test == Test::wilcoxon || claim.test == Test::mannWhitney ? 1 : 2;
+    if (g.values.size() < minimum)
+      throw InputError(t.path + ": claim " + claim.id + " needs at least " + std::to_string(minimum) + " seeds");
+    g.mean = stats::mean(g.values);
+    g.median = stats::median(g.values);
+    g.iqm = stats::interquartileMean(g.values);
+    groups.push_back(std::move(g));
+  }
+  if (groups.size() == 2 && groups[0].seeds != groups[1].seeds)
+    throw InputError(claim.where + ": claim " + claim.id + ": the seed sets of " + groups[0].file + " and " +
+                     groups[1].file + " differ (" + seedSetDifference(groups[0], groups[1]) + ")");
+  return groups;
+}
+
+ClaimResult evaluateClaim(const Claim& claim, std::vector<GroupSummary> groups, const Family& family,
+                          const EvaluateOptions& options) {
+  ClaimResult r;
+  r.claim = claim;
+  r.groups = std::move(groups);
+  const std::span<const double> a = r.groups[0].values;
+  const std::span<const double> b =
+      r.groups.size() > 1 ? std::span<const double>(r.groups[1].values) : std::span<const double>();
+  const double reference = claimReference(claim);
+  r.test = runClaimTest(claim.test, claim.direction, a, b, reference);
+  r.effect = claimEffect(claim.test, a, b, reference);
+
+  // The stratified bootstrap of the effect; locationDifferenceReplicates returns exactly what
+  // stats::stratifiedBootstrapReplicates with claimEffectInPlace as the statistic returns (a
+  // unit test checks this), only faster.
+  std::vector<std::vector<double>> strata;
+  for (const auto& g : r.groups) strata.push_back(g.values);
+  Rng bootstrapRng = makeStream(options.rootSeed, "claims", claim.id, 0);
+  auto replicates = stats::locationDifferenceReplicates(
+      strata, effectUsesMedian(claim.test) ? stats::LocationStatistic::median : stats::LocationStatistic::mean,
+      reference, family.bootstrap, bootstrapRng);
+  r.ci = stats::percentileInterval(replicates, family.confidence);
+
+  Rng powerRng = makeStream(options.rootSeed, "claims", claim.id, 1);
+  r.power = simulatePower(claim, a, b, family.alpha, options.powerReplicates, powerRng);
+  r.pAdjusted = r.test.p;
+  r.verdict = decideVerdict(r.pAdjusted, family.alpha, r.ci, claim.minEffect, claim.direction);
+  return r;
+}
+
+Evaluation evaluateClaims(const ClaimsFile& file, const std::string& resultsDir, const EvaluateOptions& options) {
+  Evaluation ev;
+  ev.file = file;
+  ev.resultsDir = resultsDir;
+  ev.options = options;
+  TableCache cache(resultsDir);
+  cache.preload(file.claims, options.threads);
+  std::vector<std::vector<GroupSummary>> groups;
+  for (const auto& c : file.claims) groups.push_back(claimGroups(c, cache));
+  ev.inputHashes = cache.hashes();
+
+  ev.results.resize(file.claims.size());
+  forEachIndex(file.claims.size(), options.threads, [&](std::size_t i) {
+    ev.results[i] = evaluateClaim(file.claims[i], std::move(groups[i]), file.family, options);
+  });
+
+  std::vector<double> p;
+  for (const auto& r : ev.results) p.push_back(r.test.p);
+  const auto adjusted = stats::holmAdjust(p);
+  for (std::size_t i = 0; i < ev.results.size(); ++i) {
+    auto& r = ev.results[i];
+    r.pAdjusted = adjusted[i];
+    r.verdict = decideVerdict(r.pAdjusted, file.family.alpha, r.ci, r.claim.minEffect, r.claim.direction);
+  }
+  return ev;
+}
+
+}  // namespace twofacets::claims

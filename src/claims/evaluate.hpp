@@ -1,0 +1,77 @@
+#pragma once
+// The whole claims evaluation: per-seed summaries from the results folder, each claim's test,
+// effect and stratified bootstrap interval, power, Holm over the family, and the verdicts.
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "claims/claim.hpp"
+#include "claims/claim_test.hpp"
+#include "claims/epochs_table.hpp"
+#include "claims/power.hpp"
+#include "claims/verdict.hpp"
+#include "stats/bootstrap.hpp"
+
+namespace twofacets::claims {
+
+// The results files a family reads, each read once: path -> table.
+class TableCache {
+ public:
+  explicit TableCache(std::string resultsDir) : dir_(std::move(resultsDir)) {}
+  const EpochTable& get(const std::string& scenario, const std::string& agent);
+  // Reads every claim's files not read yet, `threads` at a time (errors: the first claim's).
+  void preload(const std::vector<Claim>& claims, int threads);
+  std::map<std::string, std::string> hashes() const;  // path -> sha256, of every file read
+ private:
+  std::string dir_;
+  std::map<std::string, EpochTable> tables_;
+};
+
+struct GroupSummary {
+  std::string agent;
+  std::string file;
+  std::vector<std::uint64_t> seeds;
+  std::vector<double> values;  // the per-seed summaries, in seed order
+  double mean = 0.0, median = 0.0, iqm = 0.0;
+};
+
+// The claim's groups (one per agent), with identical seed sets for compare claims: a missing
+// file or differing seeds is a one-line InputError.
+std::vector<GroupSummary> claimGroups(const Claim& claim, TableCache& cache);
+
+struct ClaimResult {
+  Claim claim;
+  std::vector<GroupSummary> groups;
+  TestOutcome test;
+  double effect = 0.0;
+  stats::BootstrapInterval ci;
+  double pAdjusted = 1.0;
+  Verdict verdict = Verdict::inconclusive;
+  PowerEstimate power;
+};
+
+struct EvaluateOptions {
+  std::uint64_t rootSeed = 0;
+  std::size_t powerReplicates = 2000;
+  int threads = 1;  // claims run in parallel; every claim has its own streams
+};
+
+struct Evaluation {
+  ClaimsFile file;
+  std::string resultsDir;
+  EvaluateOptions options;
+  std::vector<ClaimResult> results;     // in the file's order
+  std::map<std::string, std::string> inputHashes;  // epochs.csv path -> sha256
+};
+
+// Streams (src/core/rng.hpp makeStream): the bootstrap of claim X uses
+// makeStream(root, "claims", X, 0), its power simulation makeStream(root, "claims", X, 1).
+Evaluation evaluateClaims(const ClaimsFile& file, const std::string& resultsDir, const EvaluateOptions& options);
+
+// One claim without the family step (pAdjusted = p, verdict from it); used by evaluateClaims.
+ClaimResult evaluateClaim(const Claim& claim, std::vector<GroupSummary> groups, const Family& family,
+                          const EvaluateOptions& options);
+
+}  // namespace twofacets::claims

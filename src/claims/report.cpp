@@ -1,0 +1,211 @@
+#include "claims/report.hpp"
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "run/format.hpp"
+#include "twofacets/version_info.hpp"
+
+namespace twofacets::claims {
+namespace {
+
+using nlohmann::ordered_json;
+
+std::string number(double v) { return formatDouble(v); }
+
+// JSON has no NaN or infinity: those become null (with the text kept alongside where it matters).
+ordered_json jnumber(double v) {
+  if (std::isfinite(v)) return v;
+  return nullptr;
+}
+
+const char* statisticName(Test t) {
+  switch (t) {
+    case Test::welch: return "t (Welch)";
+    case Test::mannWhitney: return "U of the first agent";
+    case Test::t: return "t (one sample)";
+    case Test::wilcoxon: return "W+ (sum of positive signed ranks)";
+  }
+  return "?";
+}
+
+std::string windowText(const EpochWindow& w) {
+  return "epochs " + std::to_string(w.first) + "-" + std::to_string(w.last);
+}
+
+// What one seed's number is, e.g. "mean of steps over epochs 81-200".
+std::string perSeedText(const Claim& c) {
+  const std::string m = metricName(c.metric);
+  switch (c.summary) {
+    case Summary::mean: return "mean of " + m + " over " + windowText(c.windows[0]);
+    case Summary::change:
+      return "mean of " + m + " over " + windowText(c.windows[1]) + " minus mean over " + windowText(c.windows[0]);
+    case Summary::adaptationEpoch:
+      return "first epoch of " + std::to_string(c.runLength) + " consecutive epochs with steps <= " +
+             number(c.tolerance * c.optimalSteps) + " in " + windowText(c.windows[0]) + " (never: " +
+             std::to_string(c.windows[0].last + 1) + ")";
+  }
+  return "?";
+}
+
+std::string effectDefinition(const Claim& c) {
+  const std::string loc = effectUsesMedian(c.test) ? "median" : "mean";
+  const std::string what = loc + " over seeds of the per-seed " + perSeedText(c);
+  switch (c.kind) {
+    case Kind::compare: return what + ", " + c.agents[0] + " minus " + c.agents[1];
+    case Kind::threshold: return what + ", " + c.agents[0] + ", minus the threshold " + number(c.threshold);
+    case Kind::within: return what + ", " + c.agents[0];
+  }
+  return "?";
+}
+
+const char* testDescription(Test t) {
+  switch (t) {
+    case Test::welch: return "Welch's t test, one-sided, Welch-Satterthwaite df, p from the t distribution";
+    case Test::mannWhitney:
+      return "Mann-Whitney U, one-sided, normal approximation with tie and continuity correction";
+    case Test::t: return "one-sample t test, one-sided, df = n - 1";
+    case Test::wilcoxon:
+      return "Wilcoxon signed-rank, one-sided, normal approximation with tie correction, zeros dropped "
+             "(Wilcoxon's method), no continuity correction";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string csvQuote(const std::string& field) {
+  std::string out = "\"";
+  for (char c : field) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string sidecarPath(const std::string& csvPath) {
+  const std::string ext = ".csv";
+  if (csvPath.size() > ext.size() && csvPath.compare(csvPath.size() - ext.size(), ext.size(), ext) == 0)
+    return csvPath.substr(0, csvPath.size() - ext.size()) + ".json";
+  return csvPath + ".json";
+}
+
+std::string claimsCsv(const Evaluation& ev) {
+  std::string out = std::string(kClaimsHeader) + "\n";
+  for (const auto& r : ev.results) {
+    out += r.claim.id + "," + csvQuote(r.claim.statement) + "," + verdictName(r.verdict) + ",";
+    out += number(r.test.statistic) + "," + number(r.test.p) + "," + number(r.pAdjusted) + ",";
+    out += number(r.effect) + "," + number(r.ci.low) + "," + number(r.ci.high) + ",";
+    out += std::to_string(r.groups[0].values.size()) + "," + number(r.power.power) + "\n";
+  }
+  return out;
+}
+
+std::string claimsJson(const Evaluation& ev) {
+  const auto& fam = ev.file.family;
+  ordered_json j;
+  j["tool"] = "twofacets claims";
+  j["version"] = build::kVersion;
+  j["git_commit"] = build::kGitCommit;
+  j["claims_file"] = ev.file.path;
+  j["claims_sha256"] = ev.file.sha256;
+  j["results_dir"] = ev.resultsDir;
+  j["input_files_sha256"] = ev.inputHashes;
+  j["root_seed"] = ev.options.rootSeed;
+  j["family"] = {{"alpha", fam.alpha},
+                 {"adjustment", "Holm step-down over all claims of the file"},
+                 {"bootstrap", fam.bootstrap},
+                 {"confidence", fam.confidence}};
+  j["power_replicates"] = ev.options.powerReplicates;
+  j["verdict_rule"] =
+      "reproduced: Holm-adjusted p <= alpha and the effect's interval entirely beyond min_effect in the "
+      "claimed direction; not_reproduced: no part of the interval beyond min_effect; inconclusive: otherwise";
+  ordered_json list = ordered_json::array();
+  for (const auto& r : ev.results) {
+    const Claim& c = r.claim;
+    ordered_json x;
+    x["id"] = c.id;
+    x["figure"] = c.figure;
+    x["section"] = c.section;
+    x["quote"] = c.quote;
+    x["statement"] = c.statement;
+    x["defined_at"] = c.where;
+    x["scenario"] = c.scenario;
+    x["metric"] = metricName(c.metric);
+    x["summary"] = summaryName(c.summary);
+    ordered_json windows = ordered_json::array();
+    for (const auto& w : c.windows) windows.push_back({w.first, w.last});
+    x["windows"] = windows;
+    x["kind"] = kindName(c.kind);
+    x["agents"] = c.agents;
+    x["direction"] = std::string(directionName(c.direction));
+    if (c.kind == Kind::threshold) x["threshold"] = c.threshold;
+    x["min_effect"] = c.minEffect;
+    if (c.summary == Summary::adaptationEpoch)
+      x["adaptation"] = {{"optimal_steps", c.optimalSteps},
+                         {"tolerance", c.tolerance},
+                         {"run_length", c.runLength},
+                         {"on_path_if_steps_at_most", c.tolerance * c.optimalSteps}};
+    ordered_json groups = ordered_json::array();
+    for (const auto& g : r.groups)
+      groups.push_back({{"agent", g.agent},
+                        {"file", g.file},
+                        {"n_seeds", g.values.size()},
+                        {"seeds", seedRanges(g.seeds)},
+                        {"mean", jnumber(g.mean)},
+                        {"median", jnumber(g.median)},
+                        {"iqm", jnumber(g.iqm)}});
+    x["per_seed_summary"] = perSeedText(c);
+    x["groups"] = groups;
+    ordered_json t;
+    t["test"] = testName(c.test);
+    t["description"] = testDescription(c.test);
+    t["test_reason"] = c.testReason;
+    t["statistic_name"] = statisticName(c.test);
+    t["statistic"] = jnumber(r.test.statistic);
+    t["statistic_text"] = number(r.test.statistic);
+    if (!std::isnan(r.test.df)) t["df"] = jnumber(r.test.df);
+    if (!std::isnan(r.test.z)) t["z"] = jnumber(r.test.z);
+    if (!std::isnan(r.test.probabilityOfImprovement))
+      t["probability_of_improvement"] = jnumber(r.test.probabilityOfImprovement);
+    t["null"] = c.kind == Kind::compare ? "no difference between the agents"
+                                        : "location equal to " + number(claimReference(c));
+    t["p_value"] = r.test.p;
+    t["p_adjusted"] = r.pAdjusted;
+    x["test"] = t;
+    x["effect"] = {{"definition", effectDefinition(c)},
+                   {"value", jnumber(r.effect)},
+                   {"ci_low", jnumber(r.ci.low)},
+                   {"ci_high", jnumber(r.ci.high)},
+                   {"confidence", fam.confidence},
+                   {"interval", "stratified percentile bootstrap over seeds, each agent's seeds resampled "
+                                "independently, " + std::to_string(fam.bootstrap) + " replicates"},
+                   {"stream", "makeStream(root_seed, \"claims\", \"" + c.id + "\", 0)"}};
+    x["power"] = {{"value", r.power.power},
+                  {"rejections", r.power.rejections},
+                  {"replicates", r.power.replicates},
+                  {"definition", "probability that the test rejects at the unadjusted level alpha = " +
+                                     number(fam.alpha) + " when the true effect equals min_effect = " +
+                                     number(c.minEffect) + ", by resampling the centred per-seed summaries"},
+                  {"stream", "makeStream(root_seed, \"claims\", \"" + c.id + "\", 1)"}};
+    x["verdict"] = verdictName(r.verdict);
+    list.push_back(x);
+  }
+  j["claims"] = list;
+  return j.dump(2) + "\n";
+}
+
+std::string aaCsv(const std::vector<AaRow>& rows, double alpha) {
+  std::string out = std::string(kAaHeader) + "\n";
+  for (const auto& r : rows) {
+    const auto& o = r.outcome;
+    out += r.claim->id + "," + r.agent + "," + testName(r.claim->test) + "," + std::string(directionName(r.claim->direction)) + ",";
+    out += std::to_string(o.nPerHalf) + "," + std::to_string(o.repeats) + "," + number(alpha) + ",";
+    out += std::to_string(o.rejections) + "," + number(o.rate) + "," + number(o.se) + "," + number(o.bound) + ",";
+    out += std::string(o.withinBound ? "true" : "false") + "," + number(o.exact.low) + "," + number(o.exact.high) + "\n";
+  }
+  return out;
+}
+
+}  // namespace twofacets::claims

@@ -1,0 +1,35 @@
+#pragma once
+// What `twofacets claims` and `twofacets aa` write: a CSV (one row per claim) and, for claims,
+// a JSON sidecar with everything the verdict rests on. Numbers use the shortest text that reads
+// back to the same double, and nothing depends on the time or the thread count, so the files
+// are byte-identical between runs.
+#include <string>
+#include <vector>
+
+#include "claims/aa.hpp"
+#include "claims/evaluate.hpp"
+
+namespace twofacets::claims {
+
+inline constexpr const char* kClaimsHeader =
+    "claim,statement,verdict,statistic,p_value,p_adjusted,effect,ci_low,ci_high,n_seeds,power";
+std::string claimsCsv(const Evaluation& ev);
+std::string claimsJson(const Evaluation& ev);
+
+struct AaRow {
+  const Claim* claim;
+  std::string agent;
+  AaOutcome outcome;
+};
+inline constexpr const char* kAaHeader =
+    "claim,agent,test,direction,n_per_half,repeats,alpha,rejections,rejection_rate,se,bound,within_bound,"
+    "cp_low,cp_high";
+std::string aaCsv(const std::vector<AaRow>& rows, double alpha);
+
+// "x.csv" -> "x.json"; any other name gets ".json" appended.
+std::string sidecarPath(const std::string& csvPath);
+
+// RFC 4180 quoting: the field in double quotes, inner quotes doubled.
+std::string csvQuote(const std::string& field);
+
+}  // namespace twofacets::claims

@@ -1,0 +1,125 @@
+// src/claims/claims_file.hpp: reading spec/claims.toml; every bad input names file:line:col.
+#include "claims/claims_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include "claims_test_util.hpp"
+
+namespace twofacets::claims {
+namespace {
+
+using test::inputErrorOf;
+using test::writeTemp;
+
+const std::string kFamily = "[family]\nalpha = 0.05\nbootstrap = 1000\nconfidence = 0.95\n";
+
+// A valid compare claim; `extra` lines are appended to its table.
+std::string compareClaim(const std::string& extra = "") {
+  return "\n[[claim]]\n"
+         "id = \"C1\"\n"
+         "statement = \"a beats b\"\n"
+         "scenario = \"S1\"\n"
+         "metric = \"steps\"\n"
+         "summary = \"mean\"\n"
+         "windows = [[81, 200]]\n"
+         "kind = \"compare\"\n"
+         "agents = [\"a\", \"b\"]\n"
+         "direction = \"less\"\n"
+         "test = \"welch\"\n" +
+         extra;
+}
+
+TEST(ClaimsFile, ReadsEveryKindOfClaim) {
+  const auto f = readClaimsFile(test::dataPath("claims_example.toml"));
+  EXPECT_EQ(f.family.alpha, 0.05);
+  EXPECT_EQ(f.family.bootstrap, 1000u);
+  ASSERT_EQ(f.claims.size(), 5u);
+  EXPECT_EQ(f.sha256.size(), 64u);
+  const Claim& w = f.claims[2];
+  EXPECT_EQ(w.id, "within-t");
+  EXPECT_EQ(w.kind, Kind::within);
+  EXPECT_EQ(w.summary, Summary::change);
+  ASSERT_EQ(w.windows.size(), 2u);
+  EXPECT_EQ(w.windows[1].first, 5);
+  EXPECT_EQ(w.minEffect, 10.0);
+  EXPECT_EQ(w.direction, Direction::less);
+  const Claim& a = f.claims[4];
+  EXPECT_EQ(a.summary, Summary::adaptationEpoch);
+  EXPECT_EQ(a.optimalSteps, 15);
+  EXPECT_EQ(a.runLength, 2);
+  EXPECT_EQ(a.test, claims::Test::wilcoxon);
+  EXPECT_EQ(f.claims[3].metric, Metric::capped);
+}
+
+TEST(ClaimsFile, UnknownKeyNamesItsLine) {
+  const auto path = writeTemp("unknown.toml", kFamily + compareClaim("colour = \"red\"\n"));
+  const auto msg = inputErrorOf([&] { readClaimsFile(path); });
+  EXPECT_EQ(msg.rfind(path + ":17:10: claim C1: unknown key 'colour'", 0), 0u) << msg;
+}
+
+TEST(ClaimsFile, UnknownFamilyKeyAndTopLevelKey) {
+  const auto a = writeTemp("family.toml", "[family]\nalpha = 0.05\nbootstrap = 1000\nconfidence = 0.95\nseed = 3\n" +
+                                              compareClaim());
+  EXPECT_NE(inputErrorOf([&] { readClaimsFile(a); }).find(":5:8: [family]: unknown key 'seed'"), std::string::npos);
+  const auto b = writeTemp("top.toml", kFamily + "x = 1\n" + compareClaim());
+  EXPECT_NE(inputErrorOf([&] { readClaimsFile(b); }).find("unknown key 'x'"), std::string::npos);
+}
+
+TEST(ClaimsFile, BadValuesNameTheirLocation) {
+  struct Case {
+    std::string extra, replace, with, expected;
+  };
+  const std::vector<Case> cases{
+      {"", "direction = \"less\"", "direction = \"up\"", ":15:13: claim C1: key 'direction' must be one of greater, less"},
+      {"", "test = \"welch\"", "test = \"t\"", "key 'test' must be one of welch, mann-whitney"},
+      {"", "windows = [[81, 200]]", "windows = [[81, 200], [1, 2]]", "summary 'mean' needs 1 window, got 2"},
+      {"", "windows = [[81, 200]]", "windows = [[200, 81]]", "1 <= first <= last"},
+      {"", "agents = [\"a\", \"b\"]", "agents = [\"a\"]", "kind 'compare' needs 2 agents, got 1"},
+      {"threshold = 3.0\n", "", "", "key 'threshold' applies to kind 'threshold' only"},
+      {"min_effect = -1.0\n", "", "", "min_effect must be >= 0"},
+      {"run_length = 5\n", "", "", "applies to summary 'adaptation_epoch' only"},
+      {"", "scenario = \"S1\"", "scenario = \"S3\"", "key 'scenario' must be one of S1, S2"},
+      {"", "metric = \"steps\"", "metric = 3", "key 'metric' must be a string"},
+      {"", "statement = \"a beats b\"\n", "", ":6:1: claim C1: missing key 'statement'"},
+  };
+  int k = 0;
+  for (const auto& c : cases) {
+    std::string text = kFamily + compareClaim(c.extra);
+    if (!c.replace.empty()) text.replace(text.find(c.replace), c.replace.size(), c.with);
+    const auto path = writeTemp(test::numbered("bad", k++, ".toml"), text);
+    const auto msg = inputErrorOf([&] { readClaimsFile(path); });
+    EXPECT_EQ(msg.rfind(path + ":", 0), 0u) << msg;
+    EXPECT_NE(msg.find(c.expected), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
+  }
+}
+
+TEST(ClaimsFile, FamilyRangesAndDuplicates) {
+  const auto a = writeTemp("alpha.toml", std::string("[family]\nalpha = 1.5\nbootstrap = 1000\nconfidence = 0.95\n") + compareClaim());
+  EXPECT_NE(inputErrorOf([&] { readClaimsFile(a); }).find(":2:9: [family]: alpha must be in (0, 1)"), std::string::npos);
+  const auto b = writeTemp("dup.toml", kFamily + compareClaim() + compareClaim());
+  EXPECT_NE(inputErrorOf([&] { readClaimsFile(b); }).find("duplicate claim id 'C1'"), std::string::npos);
+  const auto c = writeTemp("none.toml", kFamily);
+  EXPECT_NE(inputErrorOf([&] { readClaimsFile(c); }).find("no [[claim]] tables"), std::string::npos);
+}
+
+TEST(ClaimsFile, SyntaxErrorAndMissingFileAreOneLine) {
+  const auto a = writeTemp("syntax.toml", kFamily + "[[claim]]\nid = \n");
+  const auto msg = inputErrorOf([&] { readClaimsFile(a); });
+  EXPECT_EQ(msg.rfind(a + ":", 0), 0u) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  const auto missing = inputErrorOf([&] { readClaimsFile("/nonexistent/claims.toml"); });
+  EXPECT_EQ(missing, "/nonexistent/claims.toml: cannot open the claims file");
+}
+
+TEST(ClaimsFile, AdaptationEpochNeedsItsKeys) {
+  std::string text = kFamily + compareClaim();
+  text.replace(text.find("summary = \"mean\""), 16, "summary = \"adaptation_epoch\"");
+  const auto path = writeTemp("adapt.toml", text);
+  EXPECT_NE(inputErrorOf([&] { readClaimsFile(path); }).find("missing key 'optimal_steps'"), std::string::npos);
+  const auto ok = writeTemp("adapt-ok.toml", text + "optimal_steps = 15\ntolerance = 1.5\nrun_length = 5\n");
+  EXPECT_EQ(readClaimsFile(ok).claims[0].runLength, 5);
+}
+
+}  // namespace
+}  // namespace twofacets::claims

@@ -1,0 +1,63 @@
+// The ambiguity register (spec/ambiguities.md) and the code must agree: every entry names a
+// switch, and every switch it names exists (a key of a base file, or a command-line flag).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "config/settings.hpp"
+
+namespace {
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Entry {
+  std::string id;
+  std::vector<std::string> switches;
+};
+
+std::vector<Entry> registerEntries() {
+  std::istringstream in(readFile(std::string(TWOFACETS_SPEC_DIR) + "/ambiguities.md"));
+  std::vector<Entry> out;
+  const std::regex head(R"(^## (A[0-9]+): .+)");
+  const std::regex sw(R"(^Switch: `([^`]+)`)");
+  std::smatch m;
+  for (std::string line; std::getline(in, line);) {
+    if (std::regex_match(line, m, head)) out.push_back({m[1].str(), {}});
+    else if (std::regex_search(line, m, sw) && !out.empty()) out.back().switches.push_back(m[1].str());
+  }
+  return out;
+}
+
+TEST(SpecRegister, EntriesAreNumberedFromA1WithoutGaps) {
+  const auto entries = registerEntries();
+  ASSERT_GE(entries.size(), 16u);
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    std::string expected = "A";  // not "A" + ...: GCC 12 warns falsely (-Wrestrict) on that
+    expected += std::to_string(i + 1);
+    EXPECT_EQ(entries[i].id, expected);
+  }
+}
+
+TEST(SpecRegister, EveryEntryNamesASwitchThatExists) {
+  const std::string spec = TWOFACETS_SPEC_DIR;
+  const auto agent = twofacets::Settings::fromFile(spec + "/agents/base.toml");
+  const auto scenario = twofacets::Settings::fromFile(spec + "/scenarios/base.toml");
+  const std::set<std::string> flags{"--seeds", "--scenario FILE", "--agent FILE"};
+  for (const auto& e : registerEntries()) {
+    EXPECT_FALSE(e.switches.empty()) << e.id << " names no switch";
+    for (const auto& s : e.switches)
+      EXPECT_TRUE(agent.has(s) || scenario.has(s) || flags.count(s) != 0)
+          << e.id << " names switch '" << s << "', which is neither a spec key nor a flag";
+  }
+}
+
+}  // namespace

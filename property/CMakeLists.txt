@@ -1,1 +1,23 @@
+# Property-based tests (RapidCheck on GoogleTest), label "property". They are declared here
+# rather than with twofacets_add_test so that ctest can run them with a fixed RapidCheck seed:
+# the discovered tests get RC_PARAMS through their ENVIRONMENT property. Run an executable by
+# hand for a random seed or more cases (property/README.md).
+set(TWOFACETS_RC_PARAMS "seed=20061218 max_success=200" CACHE STRING
+    "RC_PARAMS given to the property tests under ctest")
 
+function(twofacets_add_property name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE twofacets::core rapidcheck rapidcheck_gtest
+                        GTest::gtest GTest::gtest_main twofacets::warnings)
+  target_compile_definitions(${name} PRIVATE TWOFACETS_SPEC_DIR="${PROJECT_SOURCE_DIR}/spec")
+  gtest_discover_tests(${name} PROPERTIES LABELS property
+                       ENVIRONMENT "RC_PARAMS=${TWOFACETS_RC_PARAMS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+twofacets_add_property(boltzmann_prop boltzmann_prop.cpp)
+twofacets_add_property(temperature_prop temperature_prop.cpp)
+twofacets_add_property(recency_prop recency_prop.cpp)
+twofacets_add_property(q_update_prop q_update_prop.cpp)
+twofacets_add_property(detector_prop detector_prop.cpp)
+twofacets_add_property(runner_prop runner_prop.cpp)
+twofacets_add_property(maze_prop maze_prop.cpp)

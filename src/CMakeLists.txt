@@ -4,6 +4,7 @@ add_library(twofacets_core
   env/environment.cpp
   explore/boltzmann.cpp explore/recency.cpp
   detect/statistics.cpp detect/detector.cpp
+  detect/calibration.cpp
   config/settings.cpp config/params.cpp config/spec.cpp
   run/runner.cpp run/sweep.cpp run/output.cpp)
 target_sources(twofacets_core PRIVATE run/plan.cpp run/chunks.cpp run/sweep_job.cpp run/merge.cpp)
@@ -25,6 +26,7 @@ target_link_libraries(twofacets_core
   PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads twofacets::warnings)
 
 add_executable(twofacets cli/main.cpp cli/run_command.cpp cli/maze_command.cpp)
+target_sources(twofacets PRIVATE cli/calibrate_command.cpp)
 target_sources(twofacets PRIVATE cli/sweep_command.cpp cli/merge_command.cpp)
 target_sources(twofacets PRIVATE cli/claims_command.cpp cli/aa_command.cpp cli/curves_command.cpp)
 target_link_libraries(twofacets PRIVATE twofacets::core CLI11::CLI11 twofacets::warnings)

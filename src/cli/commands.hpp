@@ -11,6 +11,7 @@ namespace twofacets::cli {
 using Action = std::function<int()>;
 Action addRun(CLI::App& app, const std::vector<std::string>& argv);
 Action addMaze(CLI::App& app);
+Action addCalibrate(CLI::App& app);
 Action addSweep(CLI::App& app, const std::vector<std::string>& argv);
 Action addMerge(CLI::App& app);
 Action addClaims(CLI::App& app);

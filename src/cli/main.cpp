@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   (void)before;
   cli::Action run = cli::addRun(app, args);
   cli::Action maze = cli::addMaze(app);
+  cli::Action calibrate = cli::addCalibrate(app);
   cli::Action sweep = cli::addSweep(app, args);
   cli::Action merge = cli::addMerge(app);
   cli::Action claimsAction = cli::addClaims(app);
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("maze")) return maze();
+    if (app.got_subcommand("calibrate")) return calibrate();
     if (app.got_subcommand("sweep")) return sweep();
     if (app.got_subcommand("merge")) return merge();
     if (app.got_subcommand("claims")) return claimsAction();

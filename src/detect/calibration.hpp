@@ -1,0 +1,69 @@
+#pragma once
+// The change detector's measured behaviour on synthetic streams: its false-positive rate on
+// stationary Gaussian streams (what `twofacets calibrate` prints) and its rejection rate when
+// the window's mean is shifted (its power). Each trial draws a fresh stream and asks a freshly
+// cleared Detector (detect/detector.hpp) for one test at the end of it.
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "core/rng.hpp"
+#include "detect/detector.hpp"
+
+namespace twofacets {
+
+struct CalibrationParams {
+  DetectorTest variant = DetectorTest::Calibrated;
+  double alpha = 0.05;
+  int window = 3;   // k
+  int memory = 10;  // m: the observations before the window
+  std::int64_t trials = 0;
+  std::uint64_t seed = 0;
+  // The window's observations are shifted by shift * sd (0: stationary, a false-positive
+  // rate; otherwise the power against a mean change of `shift` standard deviations).
+  double shift = 0;
+  ZeroVariance zeroVariance = ZeroVariance::Limit;
+};
+
+// Throws InputError naming the flag of the first bad value: alpha not in (0, 1), window not in
+// [1, 64], memory not in [1, 1024], window + memory < 3 for the calibrated test, trials < 1,
+// shift not finite.
+void validate(const CalibrationParams& p);
+
+// One stationary Gaussian stream: mean ~ U[-10, 10), sd log-uniform in [0.01, 100), then
+// out.size() iid normal observations (twofacets::standardNormal).
+struct StreamDraw {
+  double mean;
+  double sd;
+};
+StreamDraw drawGaussianStream(Rng& rng, std::span<double> out);
+
+// The exact (Clopper-Pearson) two-sided interval for a binomial proportion, from Boost.Math
+// beta quantiles; `confidence` in (0, 1). Clopper & Pearson (1934).
+struct ProportionInterval {
+  double low;
+  double high;
+  bool contains(double p) const { return low <= p && p <= high; }
+};
+ProportionInterval clopperPearson(std::uint64_t successes, std::uint64_t trials, double confidence);
+
+struct CalibrationResult {
+  CalibrationParams params;
+  std::uint64_t rejections = 0;
+  double rate = 0;
+  ProportionInterval ci{0, 0};  // 95% Clopper-Pearson
+};
+
+// `trials` streams of memory + window observations drawn from the stream
+// makeStream(seed, "calibrate", toString(variant), 0). Calibrated: the detector tests the
+// window against the memory (target = o_i, as in the runner). As printed: the detector sees
+// only the window, as Y_i = o_i - mean(memory), the window's deviations from the memorised
+// value. Validates first (InputError).
+CalibrationResult calibrate(const CalibrationParams& p);
+
+// The command's output: a header line and one row.
+inline constexpr const char* kCalibrationHeader =
+    "variant,alpha,window,trials,rejections,rate,ci_low,ci_high";
+std::string calibrationCsv(const CalibrationResult& r);
+
+}  // namespace twofacets

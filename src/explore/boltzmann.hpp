@@ -1,11 +1,13 @@
 #pragma once
 // B1 (spec/algorithms.md): Boltzmann selection, P(a) = exp(Q'(a)/T) / sum_b exp(Q'(b)/T),
 // computed as exp((Q'(a) - max Q')/T) so that no term overflows.
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -23,9 +25,11 @@ std::array<double, kActions> boltzmannProbabilities(std::span<const double, kAct
 // is never chosen.
 int sampleBoltzmann(std::span<const double, kActions> q, double t, Rng& rng);
 
-// B1 for the hot loop: the same weights, the same draw and the same action as
-// boltzmannWeights and sampleBoltzmann for every input, bit for bit, with less work around the
-// same floating-point operations:
+// ---------------------------------------------------------------------------------------------
+// B1 for the hot loop. Everything below gives the same weights, the same draw and the same
+// action as boltzmannWeights and sampleBoltzmann for every input, bit for bit; it only does
+// less work around the same floating-point operations (perf_tests/ checks it on random and
+// edge-case rows, and against the literal runner):
 // - M is found by the same comparisons as std::max_element; the weight of the first maximum is
 //   exp((M - M) / T), which is exp(0) = 1 exactly whenever (M - M) / T == 0, so that exp is
 //   skipped then (and called, as in the literal code, when it is not: an infinite M or T = 0);
@@ -65,9 +69,15 @@ inline BoltzmannRow boltzmannRowFast(const double* q, double t) {
   return r;
 }
 
-// The draw of sampleBoltzmann given the row's weights: one engine output.
-inline int chooseBoltzmann(const BoltzmannRow& r, Rng& rng) {
-  double u = uniform01(rng) * r.sum;
+// One weight, exp((q - top) / t), given the row's maximum top: the same value, with exp(0) = 1
+// taken as known.
+inline double boltzmannWeightFast(double q, double top, double t) {
+  const double x = (q - top) / t;
+  return x == 0.0 ? 1.0 : std::exp(x);
+}
+
+// The literal loop of sampleBoltzmann from u = U * sum.
+inline int chooseBoltzmannFromU(const BoltzmannRow& r, double u) {
   if (u < r.w[0]) return 0;
   u -= r.w[0];
   if (u < r.w[1]) return 1;
@@ -82,14 +92,90 @@ inline int chooseBoltzmann(const BoltzmannRow& r, Rng& rng) {
 }
 
 inline int sampleBoltzmannFast(const double* q, double t, Rng& rng) {
-  return chooseBoltzmann(boltzmannRowFast(q, t), rng);
+  const BoltzmannRow r = boltzmannRowFast(q, t);
+  return chooseBoltzmannFromU(r, uniform01(rng) * r.sum);
 }
 
-// One weight, exp((q - top) / t), given the row's maximum top: the same value, with exp(0) = 1
-// taken as known.
-inline double boltzmannWeightFast(double q, double top, double t) {
-  const double x = (q - top) / t;
-  return x == 0.0 ? 1.0 : std::exp(x);
+// The literal loop as three cut points on u. For finite weights, no action up to k is returned
+// exactly when
+//   passesUpTo(k, u):  u >= w0 and fl(u - w0) >= w1 and ... (k + 1 tests of the literal loop),
+// which is monotone in u (every fl(u_j - w_j) is non-decreasing in u_j). So the choice exceeds
+// k exactly when u >= above[k], the smallest double passing (if the fallback `last` exceeds k;
+// otherwise never: every later weight is 0 and cannot be returned), and the choice is
+//   (u >= above[0]) + (u >= above[1]) + (u >= above[2]):
+// no subtraction chain and no branch between the draw and the action. For a state whose row
+// recurs (BoltzmannMemo) the cut points are found once and used many times.
+struct BoltzmannCut {
+  std::array<double, 3> above;
+  int choose(double u) const {
+    return static_cast<int>(u >= above[0]) + static_cast<int>(u >= above[1]) + static_cast<int>(u >= above[2]);
+  }
+};
+
+inline bool passesUpTo(const BoltzmannRow& r, int k, double u) {
+  bool pass = u >= r.w[0];
+  for (int j = 1; j <= k; ++j) {
+    u -= r.w[static_cast<std::size_t>(j - 1)];
+    pass = pass && u >= r.w[static_cast<std::size_t>(j)];
+  }
+  return pass;
+}
+
+// The smallest double u >= 0 with passesUpTo(r, k, u), searched over the ordered bit patterns of
+// non-negative doubles: the guess (the partial sum of the weights) is in practice within two
+// ulps of it, so a short scan up from one ulp below usually settles it; otherwise doubling steps
+// from the guess, then bisection. Exact for any guess (passesUpTo(+inf) always holds).
+inline double firstPassing(const BoltzmannRow& r, int k, double guess) {
+  constexpr std::uint64_t kInf = 0x7ff0000000000000ULL;
+  const auto pass = [&](std::uint64_t b) { return passesUpTo(r, k, std::bit_cast<double>(b)); };
+  std::uint64_t b = guess >= 0 ? std::min(std::bit_cast<std::uint64_t>(guess), kInf) : 0;
+  if (b >= 1 && b + 4 <= kInf && !pass(b - 1))
+    for (std::uint64_t c = b; c < b + 4; ++c)
+      if (pass(c)) return std::bit_cast<double>(c);
+  std::uint64_t lo = 0, hi = kInf;  // invariant: pass(hi), and !pass(lo) unless lo == hi == 0
+  if (pass(b)) {
+    hi = b;
+    for (std::uint64_t step = 1; hi > 0; step *= 2) {
+      const std::uint64_t c = hi > step ? hi - step : 0;
+      if (!pass(c)) {
+        lo = c;
+        break;
+      }
+      hi = c;
+    }
+    if (hi == 0) return 0.0;
+  } else {
+    lo = b;
+    for (std::uint64_t step = 1; lo + step < kInf; step *= 2) {
+      if (pass(lo + step)) {
+        hi = lo + step;
+        break;
+      }
+      lo += step;
+    }
+  }
+  while (hi - lo > 1) {
+    const std::uint64_t mid = lo + (hi - lo) / 2;
+    (pass(mid) ? hi : lo) = mid;
+  }
+  return std::bit_cast<double>(hi);
+}
+
+// False (no cut) unless every weight is in [0, 1] and the sum in [0, 4], which excludes NaN.
+inline bool boltzmannCut(const BoltzmannRow& r, BoltzmannCut& cut) {
+  int last = 0;
+  for (int a = 0; a < kActions; ++a) {
+    const double w = r.w[static_cast<std::size_t>(a)];
+    if (!(w >= 0 && w <= 1)) return false;
+    if (w > 0) last = a;
+  }
+  if (!(r.sum >= 0 && r.sum <= 4)) return false;
+  constexpr double kNever = std::numeric_limits<double>::infinity();  // u < sum <= 4
+  const double c1 = r.w[0] + r.w[1], c2 = c1 + r.w[2];
+  cut.above[0] = last > 0 ? r.w[0] : kNever;  // passesUpTo(0, u) is u >= w0
+  cut.above[1] = last > 1 ? firstPassing(r, 1, c1) : kNever;
+  cut.above[2] = last > 2 ? firstPassing(r, 2, c2) : kNever;
+  return true;
 }
 
 // Each weight is a pure function of its action's value, the row's maximum and T. Without the
@@ -101,48 +187,61 @@ inline double boltzmannWeightFast(double q, double top, double t) {
 class BoltzmannMemo {
  public:
   explicit BoltzmannMemo(int states) : entries_(static_cast<std::size_t>(states)) {}
+
+  // The weights of state s's row q at temperature t.
   const BoltzmannRow& row(int s, const double* q, double t) {
     Entry& e = entries_[static_cast<std::size_t>(s)];
-    if (e.valid && sameBits(e.t, t) && std::memcmp(e.q.data(), q, sizeof e.q) == 0) [[likely]]
-      return e.row;
-    return update(e, q, t);
+    if (!current(e, q, t)) [[unlikely]]
+      update(e, q, t);
+    return e.row;
+  }
+  // B1's action for this step's uniform U: chooseBoltzmannFromU(row(s, q, t), U * sum).
+  int choose(int s, const double* q, double t, double uniform) {
+    Entry& e = entries_[static_cast<std::size_t>(s)];
+    if (!current(e, q, t)) [[unlikely]]
+      update(e, q, t);
+    const double u = uniform * e.row.sum;
+    return e.hasCut ? e.cut.choose(u) : chooseBoltzmannFromU(e.row, u);
   }
 
  private:
-  struct Entry;
-  static const BoltzmannRow& update(Entry& e, const double* q, double t) {
+  struct Entry {
+    std::array<double, kActions> q{};  // the inputs of row and cut
+    double top = 0;
+    double t = 0;
+    bool valid = false;
+    bool hasCut = false;
+    BoltzmannRow row{};
+    BoltzmannCut cut{};
+  };
+  static bool sameBits(double x, double y) {
+    return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+  }
+  static bool current(const Entry& e, const double* q, double t) {
+    return e.valid && sameBits(e.t, t) && std::memcmp(e.q.data(), q, sizeof e.q) == 0;
+  }
+  static void update(Entry& e, const double* q, double t) {
     double top = q[0];  // the comparisons of boltzmannRowFast
     if (top < q[1]) top = q[1];
     if (top < q[2]) top = q[2];
     if (top < q[3]) top = q[3];
     if (e.valid && sameBits(e.t, t) && sameBits(e.top, top)) {
-      // Only the changed values need their weight again.
-      for (std::size_t a = 0; a < kActions; ++a) {
+      for (std::size_t a = 0; a < kActions; ++a) {  // only the changed values need their weight
         if (!sameBits(e.q[a], q[a])) {
           e.q[a] = q[a];
           e.row.w[a] = boltzmannWeightFast(q[a], top, t);
         }
       }
       e.row.sum = ((e.row.w[0] + e.row.w[1]) + e.row.w[2]) + e.row.w[3];
-      return e.row;
+    } else {
+      std::memcpy(e.q.data(), q, sizeof e.q);
+      e.top = top;
+      e.t = t;
+      e.valid = true;
+      e.row = boltzmannRowFast(q, t);
     }
-    std::memcpy(e.q.data(), q, sizeof e.q);
-    e.top = top;
-    e.t = t;
-    e.valid = true;
-    e.row = boltzmannRowFast(q, t);
-    return e.row;
+    e.hasCut = boltzmannCut(e.row, e.cut);
   }
-  static bool sameBits(double x, double y) {
-    return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
-  }
-  struct Entry {
-    std::array<double, kActions> q{};
-    double top = 0;
-    double t = 0;
-    bool valid = false;
-    BoltzmannRow row{};
-  };
   std::vector<Entry> entries_;
 };
 

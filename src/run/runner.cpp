@@ -84,6 +84,7 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
   std::vector<EpochRecord> out;
   out.reserve(static_cast<std::size_t>(sp.epochs));
   int counted = 0;  // epochs that advance the maze schedule (A13)
+  double uNext = uniform01(rng);  // B1's draw for the first step
   for (int epoch = 1; epoch <= sp.epochs; ++epoch) {
     const MazePhase& phase = scenario.phaseFor(counted + 1);
     const Environment& env = phase.env;
@@ -92,16 +93,22 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
     int steps = 0, detections = 0;
     bool reached = false;
     while (steps < sp.cap) {
+      // R2: this step's uniform was drawn during the previous step and the next one is drawn
+      // now, ahead of the choice it feeds: the same draws in the same order (the run's last draw
+      // is never used), ready when a mispredicted choice is replayed.
+      const double uniform = uNext;
+      uNext = uniform01(rng);
       const double* row = qv + QTable::pair(s, 0);
       // B1 on Q' = Q + w R (X1), then X2 and B2: Fig. 7 steps 6-7.
       int a;
       if constexpr (kUseRecency) {
         std::array<double, kActions> qp;
         recency->template addBonus<kScope>(s, row, weight, qp.data());  // X1
-        a = sampleBoltzmannFast(qp.data(), t, rng);                      // B1
+        const BoltzmannRow w = boltzmannRowFast(qp.data(), t);
+        a = chooseBoltzmannFromU(w, uniform * w.sum);                    // B1
         recency->template chooseCurrent<kScope>(s, a);                   // X2
       } else {
-        a = chooseBoltzmann(memo.row(s, row, t), rng);  // B1
+        a = memo.choose(s, row, t, uniform);  // B1
       }
       const double drawnAt = t;
       t = nextTemperature(t, sched);  // B2

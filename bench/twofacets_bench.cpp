@@ -1,0 +1,223 @@
+// twofacets_bench: environment steps per second (items_per_second = steps) of
+//   preset/<scenario>/<agent>   runSeed of one agent preset, seeds cycling 0..99: everything a
+//                               run does per seed (L1, the epoch loop, the P3 records);
+//   env_floor                   a bare environment-step loop with random actions, the floor;
+//   naive/q, naive/rbe          the shared baseline, compiled in (see below);
+//   sweep/<scenario>/<agent>/threads:N   runSeeds over many seeds on N threads (wall time);
+//   figure4/S1/dae+rbe          the whole Figure 4 sweep: S1, dae and rbe, 1000 seeds each.
+// Rates of the single-thread benchmarks are per CPU second, so that a machine shared with
+// other work still gives comparable numbers; compare ratios within one run (docs/performance.md).
+//   build/twofacets_bench --benchmark_filter='preset|naive|env'
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "config/spec.hpp"
+#include "run/runner.hpp"
+#include "run/sweep.hpp"
+
+namespace twofacets {
+namespace {
+
+struct Loaded {
+  RunConfig config;
+  Scenario scenario;
+};
+
+// Resolved once per (scenario, agent): the spec files are read outside the timed loops.
+const Loaded& loaded(const std::string& sc, const std::string& agent) {
+  static std::map<std::string, Loaded> cache;
+  const std::string key = sc + "/" + agent;
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    RunConfig c = resolveRun(TWOFACETS_SPEC_DIR, sc, agent, {});
+    Scenario s = buildScenario(c.scenario);
+    it = cache.emplace(key, Loaded{std::move(c), std::move(s)}).first;
+  }
+  return it->second;
+}
+
+std::int64_t stepsOf(const std::vector<EpochRecord>& records) {
+  std::int64_t n = 0;
+  for (const auto& r : records) n += r.steps;
+  return n;
+}
+
+void presetBenchmark(benchmark::State& state, const std::string& sc, const std::string& agent) {
+  const Loaded& l = loaded(sc, agent);
+  std::int64_t steps = 0;
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    const auto records = runSeed(l.scenario, l.config.agent,
+                                 makeStream(l.config.rootSeed, l.scenario.params.name, l.config.agent.name, seed));
+    steps += stepsOf(records);
+    benchmark::DoNotOptimize(records.data());
+    seed = (seed + 1) % 100;
+  }
+  state.SetItemsProcessed(steps);
+}
+
+// The floor: E2 lookups with a random action each step (one engine draw, R4), restarting at the
+// start after the goal. No learning, no selection.
+void envFloor(benchmark::State& state) {
+  const Loaded& l = loaded("S1", "q_tmin0.05");
+  const Environment& env = l.scenario.phases.front().env;
+  Rng rng = makeStream(1, "bench", "env_floor", 0);
+  constexpr std::int64_t kSteps = 1'000'000;
+  for (auto _ : state) {
+    int s = env.start();
+    for (std::int64_t i = 0; i < kSteps; ++i) {
+      const Transition tr = env.step(s, static_cast<int>(uniformBelow(rng, kActions)));
+      s = tr.kind == StepKind::Goal ? env.start() : tr.next;
+    }
+    benchmark::DoNotOptimize(s);
+  }
+  state.SetItemsProcessed(kSteps * state.iterations());
+}
+
+// ---------------------------------------------------------------------------------------------
+// The shared baseline: the algorithm of /work/shared/bench/naive_loop.cpp (run by
+// /work/shared/bench/run-naive-loop), copied here so that it runs in the same process as the
+// presets; only casts were added for this project's warnings and the clock was replaced by the
+// benchmark's. Boltzmann Q-learning on a 7x7 maze with the paper's rules, recency kept by
+// touching every (s,a) each step.
+namespace naive {
+const char* const kMaze[7] = {"......G", ".......", ".......", "#.#####", ".......", ".......", "...S..."};
+bool open(int r, int c) { return r >= 0 && r < 7 && c >= 0 && c < 7 && kMaze[r][c] != '#'; }
+long run(bool rbe, long budget) {
+  const int dr[4] = {-1, 1, 0, 0}, dc[4] = {0, 0, -1, 1};
+  std::mt19937_64 rng(7);
+  auto U = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  std::vector<double> Q(196), R(196, 0.0);
+  for (auto& q : Q) q = U();
+  double T = 9;
+  long steps = 0;
+  while (steps < budget) {
+    int r = 6, c = 3;
+    for (int st = 0; st < 5000 && steps < budget; ++st) {
+      const auto s = static_cast<std::size_t>(r * 7 + c);
+      double qp[4], mx = -1e300, w[4], sum = 0;
+      for (std::size_t a = 0; a < 4; a++) {
+        qp[a] = Q[s * 4 + a] + (rbe ? 1e-3 * R[s * 4 + a] : 0);
+        mx = std::max(mx, qp[a]);
+      }
+      for (std::size_t a = 0; a < 4; a++) {
+        w[a] = std::exp((qp[a] - mx) / T);
+        sum += w[a];
+      }
+      double u = U() * sum;
+      std::size_t a = 0;
+      while (a < 3 && u > w[a]) {
+        u -= w[a];
+        a++;
+      }
+      if (rbe) {
+        for (auto& x : R) x += 1;
+        R[s * 4 + a] = 0;
+      }
+      T = std::max(0.05, T * 0.9);
+      ++steps;
+      int nr = r + dr[a], nc = c + dc[a];
+      double target;
+      bool goal = false;
+      if (!open(nr, nc)) {
+        target = -2 + 0.999 * *std::max_element(&Q[s * 4], &Q[s * 4] + 4);
+        nr = r;
+        nc = c;
+      } else if (kMaze[nr][nc] == 'G') {
+        target = 10;
+        goal = true;
+      } else {
+        const auto s2 = static_cast<std::size_t>(nr * 7 + nc);
+        target = 0.999 * *std::max_element(&Q[s2 * 4], &Q[s2 * 4] + 4);
+      }
+      Q[s * 4 + a] = target;
+      r = nr;
+      c = nc;
+      if (goal) break;
+    }
+    if (rbe)
+      for (auto& x : R) x *= 0.8;
+  }
+  return steps;
+}
+}  // namespace naive
+
+void naiveLoop(benchmark::State& state, bool rbe) {
+  const long budget = 20'000'000;  // run-naive-loop's default
+  long steps = 0;
+  for (auto _ : state) steps += naive::run(rbe, budget);
+  state.SetItemsProcessed(steps);
+}
+// ---------------------------------------------------------------------------------------------
+
+// P4: runSeeds as the run command calls it; wall time, so the threads count.
+void sweep(benchmark::State& state, const std::string& sc, const std::string& agent, std::uint64_t seeds) {
+  const Loaded& l = loaded(sc, agent);
+  const int threads = static_cast<int>(state.range(0));
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    const auto results = runSeeds(l.scenario, l.config.agent, l.config.rootSeed, {0, seeds - 1}, threads);
+    for (const auto& r : results) steps += stepsOf(r.epochs);
+  }
+  state.SetItemsProcessed(steps);
+}
+
+void figure4(benchmark::State& state) {
+  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    for (const char* agent : {"dae", "rbe"}) {
+      const Loaded& l = loaded("S1", agent);
+      const auto results = runSeeds(l.scenario, l.config.agent, l.config.rootSeed, {0, 999}, threads);
+      for (const auto& r : results) steps += stepsOf(r.epochs);
+    }
+  }
+  state.SetItemsProcessed(steps);
+  state.counters["threads"] = threads;
+}
+
+void registerAll() {
+  for (const char* sc : {"S1", "S2"})
+    for (const char* agent : {"q_tmin0.05", "q_tmin1.5", "q_tmin2", "rbe", "dae", "rbdae"})
+      benchmark::RegisterBenchmark((std::string("preset/") + sc + "/" + agent).c_str(),
+                                   [sc, agent](benchmark::State& st) { presetBenchmark(st, sc, agent); })
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(1.0);
+  benchmark::RegisterBenchmark("env_floor", envFloor)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("naive/q", [](benchmark::State& st) { naiveLoop(st, false); })
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("naive/rbe", [](benchmark::State& st) { naiveLoop(st, true); })
+      ->Unit(benchmark::kMillisecond);
+  for (const auto& [sc, agent, seeds] : {std::tuple{"S1", "q_tmin0.05", 40}, std::tuple{"S1", "rbe", 400}})
+    benchmark::RegisterBenchmark((std::string("sweep/") + sc + "/" + agent).c_str(),
+                                 [sc = sc, agent = agent, seeds = seeds](benchmark::State& st) {
+                                   sweep(st, sc, agent, static_cast<std::uint64_t>(seeds));
+                                 })
+        ->ArgName("threads")
+        ->Arg(1)
+        ->Arg(2)
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("figure4/S1/dae+rbe", figure4)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+}
+
+}  // namespace
+}  // namespace twofacets
+
+int main(int argc, char** argv) {
+  twofacets::registerAll();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

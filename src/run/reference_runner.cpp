@@ -1,0 +1,125 @@
+#include "run/reference_runner.hpp"
+
+#include <array>
+#include <span>
+
+#include "detect/statistics.hpp"
+#include "explore/boltzmann.hpp"
+#include "explore/recency.hpp"
+#include "learn/q_table.hpp"
+#include "learn/q_update.hpp"
+#include "learn/temperature.hpp"
+
+namespace twofacets {
+
+namespace {
+
+// E1-E2 without the precomputed table: the neighbour in direction a, or a bump.
+Transition literalStep(const Maze& maze, int s, int a) {
+  const int t = neighbour(maze, s, a);
+  if (t < 0) return {s, StepKind::Bump};
+  return {t, t == maze.goal ? StepKind::Goal : StepKind::Move};
+}
+
+// D1-D4 on a plain per-pair history: the latest observations since the pair's last clear.
+class LiteralDetector {
+ public:
+  LiteralDetector(const QTable& q, const DetectorParams& p)
+      : p_(p),
+        sample_(static_cast<std::size_t>(p.test == DetectorTest::Calibrated ? p.window + p.memory : p.window)),
+        history_(p.enabled ? q.q.size() : 0) {
+    if (!p.enabled) return;
+    if (p.test == DetectorTest::Calibrated) critical_ = tCritical(p.alpha, p.window + p.memory - 2);  // D3
+    else zHalf_ = normalQuantileHalfAlpha(p.alpha);                                                  // D4
+  }
+
+  bool observe(std::size_t pair, double target, double qBefore, bool testNow) {
+    std::vector<double>& h = history_[pair];
+    h.push_back(p_.test == DetectorTest::Calibrated ? target : target - qBefore);  // D1
+    if (h.size() > sample_) h.erase(h.begin());  // the oldest observation is forgotten
+    if (!testNow || h.size() < sample_) return false;
+    const std::span<const double> all(h);  // oldest first
+    if (p_.test == DetectorTest::AsPrinted) return printedTest(all, zHalf_).rejects;  // D4
+    const auto m = static_cast<std::size_t>(p_.memory);
+    return calibratedRejects(pooledT(all.first(m), all.subspan(m)), critical_, p_.zeroVariance);  // D2-D3
+  }
+  void clear(std::size_t pair) { history_[pair].clear(); }  // D5
+  void clearAll() {
+    for (auto& h : history_) h.clear();
+  }
+
+ private:
+  DetectorParams p_;
+  std::size_t sample_;
+  double critical_ = 0, zHalf_ = 0;
+  std::vector<std::vector<double>> history_;
+};
+
+}  // namespace
+
+std::vector<EpochRecord> runSeedReference(const Scenario& scenario, const AgentParams& agent, Rng rng,
+                                          const TraceSink* trace) {
+  // P1: set-up.
+  const auto& sp = scenario.params;
+  const int states = scenario.phases.front().env.states();
+  std::vector<std::vector<double>> vstar;
+  for (const auto& ph : scenario.phases) vstar.push_back(optimalValues(ph.env.maze(), sp.rewards, agent.gamma));
+  QTable q = initialQ(states, agent.qInit, rng);                                   // L1
+  RecencyTable recency(states, agent.recency.scope, agent.recency.decay);          // R = 0
+  LiteralDetector detector(q, agent.detector);                                      // empty buffers
+  const auto& sched = agent.temperature;
+  double t = sched.t0;
+  double rate = agent.rate.initial;
+  std::vector<EpochRecord> out;
+  int counted = 0;
+  for (int epoch = 1; epoch <= sp.epochs; ++epoch) {
+    const MazePhase& phase = scenario.phaseFor(counted + 1);
+    const Maze& maze = phase.env.maze();
+    if (sched.reset == TemperatureReset::Episode) t = sched.t0;  // A1
+    int s = maze.start;
+    int steps = 0, detections = 0;
+    bool reached = false;
+    while (steps < sp.cap) {
+      // P2 steps 1-15.
+      std::array<double, kActions> qp{};                                                   // 1
+      for (int b = 0; b < kActions; ++b) {
+        qp[static_cast<std::size_t>(b)] = q.at(s, b);
+        if (agent.recency.enabled) qp[static_cast<std::size_t>(b)] += agent.recency.weight * recency.value(s, b);  // X1
+      }
+      const double drawnAt = t;
+      const int a = sampleBoltzmann(std::span<const double, kActions>(qp), t, rng);        // 2, B1
+      if (agent.recency.enabled) recency.choose(s, a);                                     // 3, X2
+      t = nextTemperature(t, sched);                                                       // 4, B2
+      steps += 1;                                                                          // 5
+      const Transition tr = literalStep(maze, s, a);                                       // 6, E2
+      const double target = stepTarget(q, s, tr, sp.rewards, agent.gamma);                // 7, L2
+      const double before = q.at(s, a);                                                    // 8
+      const bool testNow = agent.detector.when == DetectWhen::Always || atFloor(t, sched); // 9
+      const bool detected =
+          agent.detector.enabled && detector.observe(QTable::pair(s, a), target, before, testNow);  // 10, D1-D4
+      q.at(s, a) = blend(before, target, rate);                                            // 11, L3
+      rate = nextRate(rate, agent.rate);                                                   // 12, L4
+      if (detected) {                                                                      // 13, D5
+        detections += 1;
+        t = sched.t0;
+        if (agent.detector.resetRate) rate = agent.rate.initial;
+        if (agent.detector.clear == DetectClear::Pair) detector.clear(QTable::pair(s, a));
+        else if (agent.detector.clear == DetectClear::All) detector.clearAll();
+      }
+      if (trace) (*trace)({epoch, steps, s, a, tr.kind, drawnAt, target, detected});
+      s = tr.next;                                                                         // 14
+      if (tr.kind == StepKind::Goal) {                                                     // 15
+        reached = true;
+        break;
+      }
+    }
+    if (agent.recency.enabled) recency.endEpoch();  // X3
+    if (reached || sp.cappedCounts) counted += 1;   // A13
+    const auto phaseIndex = static_cast<std::size_t>(&phase - scenario.phases.data());
+    out.push_back({epoch, static_cast<int>(phaseIndex), steps, reached,
+                   estimationError(q, phase.path, vstar[phaseIndex]), detections, t, rate});  // P3
+  }
+  return out;
+}
+
+}  // namespace twofacets

@@ -1,0 +1,22 @@
+#pragma once
+// The literal reading of P1-P3 (spec/algorithms.md), kept as the reference the fast runSeed
+// (run/runner.hpp) is checked against (perf_tests/reference_runner_test.cpp). It does the
+// slow, obvious thing at every step:
+// - the Boltzmann draw is sampleBoltzmann (the rule's code, exp of every action);
+// - recency is the full RecencyTable, every pair touched every step (X2) and every epoch (X3);
+// - the detector keeps every pair's observations in a plain std::vector and recomputes the
+//   test from the latest ones (D1-D4), with no ring buffer and no shortcut;
+// - the transition is worked out from the maze with neighbour() every step (E1-E2), and the
+//   target is stepTarget (L2).
+// Not used by the command line: it is several times slower than runSeed.
+#include <vector>
+
+#include "run/runner.hpp"
+
+namespace twofacets {
+
+// Same contract as runSeed: the same records, and the same trace, for the same inputs.
+std::vector<EpochRecord> runSeedReference(const Scenario& scenario, const AgentParams& agent, Rng rng,
+                                          const TraceSink* trace = nullptr);
+
+}  // namespace twofacets

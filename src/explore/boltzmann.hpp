@@ -196,21 +196,30 @@ class BoltzmannMemo {
     return e.row;
   }
   // B1's action for this step's uniform U: chooseBoltzmannFromU(row(s, q, t), U * sum).
+  // At a steady temperature a changed row is usually used again, and its cut points are found
+  // at once; at a changing one (T decaying after a reset) a row is rarely seen twice, so they
+  // are found only when it is used a second time.
   int choose(int s, const double* q, double t, double uniform) {
     Entry& e = entries_[static_cast<std::size_t>(s)];
-    if (!current(e, q, t)) [[unlikely]]
+    const bool steadyT = e.valid && sameBits(e.t, t);
+    if (!(steadyT && std::memcmp(e.q.data(), q, sizeof e.q) == 0)) [[unlikely]] {
       update(e, q, t);
+      if (!steadyT) return chooseBoltzmannFromU(e.row, uniform * e.row.sum);
+    }
+    if (e.cutState == CutState::NotYet) [[unlikely]]
+      e.cutState = boltzmannCut(e.row, e.cut) ? CutState::Ready : CutState::None;
     const double u = uniform * e.row.sum;
-    return e.hasCut ? e.cut.choose(u) : chooseBoltzmannFromU(e.row, u);
+    return e.cutState == CutState::Ready ? e.cut.choose(u) : chooseBoltzmannFromU(e.row, u);
   }
 
  private:
+  enum class CutState : std::uint8_t { NotYet, Ready, None };
   struct Entry {
     std::array<double, kActions> q{};  // the inputs of row and cut
     double top = 0;
     double t = 0;
     bool valid = false;
-    bool hasCut = false;
+    CutState cutState = CutState::NotYet;
     BoltzmannRow row{};
     BoltzmannCut cut{};
   };
@@ -240,7 +249,7 @@ class BoltzmannMemo {
       e.valid = true;
       e.row = boltzmannRowFast(q, t);
     }
-    e.hasCut = boltzmannCut(e.row, e.cut);
+    e.cutState = CutState::NotYet;
   }
   std::vector<Entry> entries_;
 };

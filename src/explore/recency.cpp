@@ -26,21 +26,22 @@ Recency::Recency(int states, RecencyScope scope, double decay)
 void Recency::refresh(int s) {
   std::int32_t& e = rowEpoch_[static_cast<std::size_t>(s)];
   if (e == epoch_) return;
-  for (int a = 0; a < kActions; ++a) {
-    double& d = d_[at(s, a)];
-    std::int64_t& stamp = stamp_[at(s, a)];
+  // The row's four pairs are replayed side by side, each with its own sequence of operations.
+  const auto base = static_cast<std::size_t>(s * kActions);
+  std::array<double, kActions> d{};
+  for (std::size_t a = 0; a < kActions; ++a) {
     // The first missed epoch end folds in the count accumulated since the stamp; each later
     // one folds in that whole epoch (Global) or nothing (State: the row was not visited).
-    const std::int64_t first = scope_ == RecencyScope::Global
-                                   ? epochLength_[static_cast<std::size_t>(e)] - stamp
-                                   : stamp;
-    d = decay_ * (d + static_cast<double>(first));
-    for (std::int32_t k = e + 1; k < epoch_; ++k) {
-      const std::int64_t n = scope_ == RecencyScope::Global ? epochLength_[static_cast<std::size_t>(k)] : 0;
-      d = decay_ * (d + static_cast<double>(n));
-    }
-    stamp = 0;
+    const std::int64_t stamp = stamp_[base + a];
+    const std::int64_t first = scope_ == RecencyScope::Global ? epochLength_[static_cast<std::size_t>(e)] - stamp : stamp;
+    d[a] = decay_ * (d_[base + a] + static_cast<double>(first));
+    stamp_[base + a] = 0;
   }
+  for (std::int32_t k = e + 1; k < epoch_; ++k) {
+    const double n = scope_ == RecencyScope::Global ? epochLengthD_[static_cast<std::size_t>(k)] : 0.0;
+    for (std::size_t a = 0; a < kActions; ++a) d[a] = decay_ * (d[a] + n);
+  }
+  for (std::size_t a = 0; a < kActions; ++a) d_[base + a] = d[a];
   e = epoch_;
 }
 
@@ -70,6 +71,7 @@ void Recency::choose(int s, int a) {
 
 void Recency::endEpoch() {
   epochLength_.push_back(clock_);
+  epochLengthD_.push_back(static_cast<double>(clock_));
   clock_ = 0;
   ++epoch_;
 }

@@ -71,6 +71,7 @@ class Recency {
   std::vector<std::int64_t> stamp_;       // Global: clock when counting restarted; State: count n
   std::vector<std::int32_t> rowEpoch_;    // per state: epoch its row is current for
   std::vector<std::int64_t> epochLength_; // Global: steps in each finished epoch
+  std::vector<double> epochLengthD_;      // the same as doubles (exact: whole numbers < 2^53)
   std::int64_t clock_ = 0;                // Global: steps so far in the current epoch
   std::int32_t epoch_ = 0;
 };

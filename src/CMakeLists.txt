@@ -5,7 +5,7 @@ add_library(twofacets_core
   explore/boltzmann.cpp explore/recency.cpp
   detect/statistics.cpp detect/detector.cpp
   detect/calibration.cpp
-  config/settings.cpp config/params.cpp config/spec.cpp
+  config/toml_file.cpp config/settings.cpp config/params.cpp config/spec.cpp
   run/runner.cpp run/sweep.cpp run/output.cpp)
 target_sources(twofacets_core PRIVATE run/plan.cpp run/chunks.cpp run/sweep_job.cpp run/merge.cpp)
 add_library(twofacets::core ALIAS twofacets_core)

@@ -8,23 +8,13 @@
 #include <toml.hpp>
 
 #include "core/error.hpp"
+#include "config/toml_file.hpp"
 #include "run/output.hpp"
 
 namespace twofacets::claims {
 namespace {
 
-std::string where(const toml::value& v, const std::string& file) {
-  const auto loc = v.location();
-  return file + ":" + std::to_string(loc.line()) + ":" + std::to_string(loc.column());
-}
-
-// The first line of a toml11 message, which otherwise spans several lines with a drawing.
-std::string firstLine(const std::string& s) {
-  auto line = s.substr(0, s.find('\n'));
-  const auto p = line.find("] ");
-  if (line.rfind("[error", 0) == 0 && p != std::string::npos) line = line.substr(p + 2);
-  return line;
-}
+std::string where(const toml::value& v, const std::string& file) { return tomlWhere(v, file); }
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
@@ -210,18 +200,7 @@ Claim readClaim(const toml::value& v, const std::string& file, std::size_t index
 }  // namespace
 
 ClaimsFile readClaimsFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the claims file");
-  toml::value root;
-  try {
-    root = toml::parse(in, path);
-  } catch (const toml::exception& e) {
-    const auto loc = e.location();
-    throw InputError(path + ":" + std::to_string(loc.line()) + ":" + std::to_string(loc.column()) +
-                     ": " + firstLine(e.what()));
-  } catch (const std::exception& e) {
-    throw InputError(path + ": " + firstLine(e.what()));
-  }
+  const toml::value root = parseTomlFile(path, path + ": cannot open the claims file");
   {
     const Table top(root, path, "", {"family", "claim"});
     (void)top;

@@ -6,16 +6,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "config/toml_file.hpp"
 #include "core/error.hpp"
 #include "run/format.hpp"
 
 namespace twofacets {
 namespace {
 
-std::string where(const toml::value& v, const std::string& file) {
-  const auto loc = v.location();
-  return file + ":" + std::to_string(loc.line()) + ":" + std::to_string(loc.column());
-}
+std::string where(const toml::value& v, const std::string& file) { return tomlWhere(v, file); }
 
 void flatten(const toml::value& table, const std::string& prefix, const std::string& file,
              const std::string& dir, std::map<std::string, Setting>& out) {
@@ -31,14 +29,6 @@ void flatten(const toml::value& table, const std::string& prefix, const std::str
   }
 }
 
-// The first line of a toml11 message, which otherwise spans several lines with a drawing.
-std::string firstLine(const std::string& s) {
-  auto line = s.substr(0, s.find('\n'));
-  const auto p = line.find("] ");
-  if (line.rfind("[error", 0) == 0 && p != std::string::npos) line = line.substr(p + 2);
-  return line;
-}
-
 }  // namespace
 
 std::string formatValue(const toml::value& v) {
@@ -52,18 +42,7 @@ std::string formatValue(const toml::value& v) {
 }
 
 Settings Settings::fromFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  toml::value root;
-  try {
-    root = toml::parse(in, path);
-  } catch (const toml::exception& e) {
-    const auto loc = e.location();
-    throw InputError(path + ":" + std::to_string(loc.line()) + ":" + std::to_string(loc.column()) +
-                     ": " + firstLine(e.what()));
-  } catch (const std::exception& e) {
-    throw InputError(path + ": " + firstLine(e.what()));
-  }
+  const toml::value root = parseTomlFile(path, path + ": cannot open file");
   Settings s;
   const auto dir = std::filesystem::path(path).parent_path().string();
   flatten(root, "", path, dir, s.entries_);

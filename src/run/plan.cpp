@@ -7,23 +7,13 @@
 #include <toml.hpp>
 
 #include "config/spec.hpp"
+#include "config/toml_file.hpp"
 #include "core/error.hpp"
 
 namespace twofacets {
 namespace {
 
-std::string where(const toml::value& v, const std::string& file) {
-  const auto loc = v.location();
-  return file + ":" + std::to_string(loc.line()) + ":" + std::to_string(loc.column());
-}
-
-// The first line of a toml11 message, which otherwise spans several lines with a drawing.
-std::string firstLine(const std::string& s) {
-  auto line = s.substr(0, s.find('\n'));
-  const auto p = line.find("] ");
-  if (line.rfind("[error", 0) == 0 && p != std::string::npos) line = line.substr(p + 2);
-  return line;
-}
+std::string where(const toml::value& v, const std::string& file) { return tomlWhere(v, file); }
 
 // Typed access to one table of the plan; every error names file:line:col.
 class Table {
@@ -151,17 +141,7 @@ SeedRange planSeeds(const Plan& plan, const std::string& arg, const std::string&
 
 Plan loadPlan(const std::string& path, const std::string& specDir) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("--plan " + path + ": cannot open file");
-  toml::value root;
-  try {
-    root = toml::parse(in, path);
-  } catch (const toml::exception& e) {
-    const auto loc = e.location();
-    throw InputError(path + ":" + std::to_string(loc.line()) + ":" + std::to_string(loc.column()) + ": " +
-                     firstLine(e.what()));
-  } catch (const std::exception& e) {
-    throw InputError(path + ": " + firstLine(e.what()));
-  }
+  const toml::value root = parseTomlFile(path, "--plan " + path + ": cannot open file");
   const Table t(root, path, "the plan");
   t.allowOnly({"chunk_seeds", "seeds", "test_seeds", "figure"});
   Plan plan;

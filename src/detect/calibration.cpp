@@ -3,7 +3,6 @@
 #include <cmath>
 #include <vector>
 
-#include <boost/math/distributions/beta.hpp>
 
 #include "core/error.hpp"
 #include "run/format.hpp"
@@ -28,16 +27,6 @@ StreamDraw drawGaussianStream(Rng& rng, std::span<double> out) {
   const StreamDraw d{uniformIn(rng, -10.0, 10.0), std::exp(uniformIn(rng, logLow, logHigh))};
   for (double& x : out) x = d.mean + d.sd * standardNormal(rng);
   return d;
-}
-
-ProportionInterval clopperPearson(std::uint64_t successes, std::uint64_t trials, double confidence) {
-  const double tail = (1 - confidence) / 2;
-  const auto x = static_cast<double>(successes), n = static_cast<double>(trials);
-  ProportionInterval ci{0, 1};
-  if (successes > 0) ci.low = boost::math::quantile(boost::math::beta_distribution<>(x, n - x + 1), tail);
-  if (successes < trials)
-    ci.high = boost::math::quantile(boost::math::complement(boost::math::beta_distribution<>(x + 1, n - x), tail));
-  return ci;
 }
 
 CalibrationResult calibrate(const CalibrationParams& p) {

@@ -9,6 +9,7 @@
 
 #include "core/rng.hpp"
 #include "detect/detector.hpp"
+#include "stats/clopper_pearson.hpp"
 
 namespace twofacets {
 
@@ -38,14 +39,9 @@ struct StreamDraw {
 };
 StreamDraw drawGaussianStream(Rng& rng, std::span<double> out);
 
-// The exact (Clopper-Pearson) two-sided interval for a binomial proportion, from Boost.Math
-// beta quantiles; `confidence` in (0, 1). Clopper & Pearson (1934).
-struct ProportionInterval {
-  double low;
-  double high;
-  bool contains(double p) const { return low <= p && p <= high; }
-};
-ProportionInterval clopperPearson(std::uint64_t successes, std::uint64_t trials, double confidence);
+// The calibration's interval is the exact (Clopper-Pearson) one of src/stats.
+using stats::ProportionInterval;
+using stats::clopperPearson;
 
 struct CalibrationResult {
   CalibrationParams params;

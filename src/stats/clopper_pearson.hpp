@@ -7,6 +7,7 @@ namespace twofacets::stats {
 struct ProportionInterval {
   double low = 0.0;
   double high = 1.0;
+  bool contains(double p) const { return low <= p && p <= high; }
 };
 
 // For k successes in n >= 1 trials at confidence c in (0, 1), a = 1 - c:

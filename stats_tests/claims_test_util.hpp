@@ -1,18 +1,18 @@
 #pragma once
-// Helpers of the claims tests: data paths, temporary files, InputError messages.
+// Helpers of the claims tests on top of tests/test_util.hpp: synthetic results paths and
+// temporary files.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include "core/error.hpp"
+#include "test_util.hpp"
 
 namespace twofacets::claims::test {
 
-inline std::string dataPath(const std::string& relative) {
-  return std::string(TWOFACETS_TEST_DATA_DIR) + "/" + relative;
-}
+using twofacets::test::dataPath;
+using twofacets::test::inputErrorOf;
 
 // "stem<k>ext", built by appending (GCC 12 gives a false -Wrestrict on "literal" + string).
 inline std::string numbered(const char* stem, int k, const char* ext) {
@@ -40,21 +40,6 @@ inline std::string writeTemp(const std::string& name, const std::string& content
   const auto path = (dir / name).string();
   std::ofstream(path, std::ios::binary | std::ios::trunc) << content;
   return path;
-}
-
-// Runs f, which must throw InputError; returns the message ("" and a failure otherwise).
-template <class F>
-std::string inputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected InputError, got: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "expected InputError, nothing was thrown";
-  return "";
 }
 
 }  // namespace twofacets::claims::test

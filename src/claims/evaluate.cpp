@@ -39,6 +39,11 @@ void TableCache::preload(const std::vector<Claim>& claims, int threads) {
   }
 }
 
+void TableCache::put(EpochTable table) {
+  const std::string path = epochsPath(dir_, table.scenario, table.agent);
+  tables_.insert_or_assign(path, std::move(table));
+}
+
 std::map<std::string, std::string> TableCache::hashes() const {
   std::map<std::string, std::string> out;
   for (const auto& [path, table] : tables_) out[path] = table.sha256;
@@ -113,11 +118,15 @@ ClaimResult evaluateClaim(const Claim& claim, std::vector<GroupSummary> groups, 
 }
 
 Evaluation evaluateClaims(const ClaimsFile& file, const std::string& resultsDir, const EvaluateOptions& options) {
+  TableCache cache(resultsDir);
+  return evaluateClaims(file, cache, options);
+}
+
+Evaluation evaluateClaims(const ClaimsFile& file, TableCache& cache, const EvaluateOptions& options) {
   Evaluation ev;
   ev.file = file;
-  ev.resultsDir = resultsDir;
+  ev.resultsDir = cache.dir();
   ev.options = options;
-  TableCache cache(resultsDir);
   cache.preload(file.claims, options.threads);
   std::vector<std::vector<GroupSummary>> groups;
   for (const auto& c : file.claims) groups.push_back(claimGroups(c, cache));

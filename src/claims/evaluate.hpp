@@ -24,6 +24,9 @@ class TableCache {
   // Reads every claim's files not read yet, `threads` at a time (errors: the first claim's).
   void preload(const std::vector<Claim>& claims, int threads);
   std::map<std::string, std::string> hashes() const;  // path -> sha256, of every file read
+  // A table computed in memory (src/study), served as if read from dir/<scenario>/<agent>.
+  void put(EpochTable table);
+  const std::string& dir() const { return dir_; }
  private:
   std::string dir_;
   std::map<std::string, EpochTable> tables_;
@@ -69,6 +72,8 @@ struct Evaluation {
 // Streams (src/core/rng.hpp makeStream): the bootstrap of claim X uses
 // makeStream(root, "claims", X, 0), its power simulation makeStream(root, "claims", X, 1).
 Evaluation evaluateClaims(const ClaimsFile& file, const std::string& resultsDir, const EvaluateOptions& options);
+// The same on tables already in (or still to be read into) `cache`; results_dir is cache.dir().
+Evaluation evaluateClaims(const ClaimsFile& file, TableCache& cache, const EvaluateOptions& options);
 
 // One claim without the family step (pAdjusted = p, verdict from it); used by evaluateClaims.
 ClaimResult evaluateClaim(const Claim& claim, std::vector<GroupSummary> groups, const Family& family,

@@ -17,6 +17,17 @@ Action addMerge(CLI::App& app);
 Action addClaims(CLI::App& app);
 Action addAa(CLI::App& app);
 Action addCurves(CLI::App& app);
+// The studies of issue 4 items 6-7 (sensitivity_command.cpp, robustness_command.cpp) and
+// `maze generate` (mazes_command.cpp, a subcommand of maze).
+Action addSensitivity(CLI::App& app, const std::vector<std::string>& argv);
+Action addRobustness(CLI::App& app, const std::vector<std::string>& argv);
+struct MazeGenerate {
+  CLI::App* command;
+  Action action;
+};
+MazeGenerate addMazeGenerate(CLI::App* maze);
+// The report's generated LaTeX (tex_command.cpp; issue 5).
+Action addTex(CLI::App& app);
 // Shared by claims, aa and curves (defined in claims_command.cpp): --threads 0 means all cores;
 // the folder of an output file is created if missing.
 int resolveThreads(int threads, const std::string& flag);

@@ -14,7 +14,9 @@ Action addMaze(CLI::App& app) {
   check->add_option("file", *file, "Maze file")->required();
   auto* show = cmd->add_subcommand("show", "Print a maze in the canonical file format");
   show->add_option("file", *file, "Maze file")->required();
-  return [file, check, show]() -> int {
+  const MazeGenerate generate = addMazeGenerate(cmd);
+  return [file, check, show, generate]() -> int {
+    if (generate.command->parsed()) return generate.action();
     const Maze m = loadMaze(*file);
     if (check->parsed()) {
       std::cout << *file << ": " << m.rows << "x" << m.cols << ", start (" << m.row(m.start) << ","

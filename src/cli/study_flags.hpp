@@ -1,0 +1,23 @@
+#pragma once
+// The flags and set-up the two study commands (sensitivity, robustness) share; defined in
+// sensitivity_command.cpp.
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "study/point.hpp"
+
+namespace twofacets::cli {
+
+struct StudyFlags {
+  std::string plan, figures, claims, out, seeds, spec;
+  int threads = 0;
+  std::size_t powerReplicates = 2000;
+};
+void addStudyFlags(CLI::App* cmd, StudyFlags& f, const char* planHelp);
+// Spec folder, figures plan, threads, root seed, the study file's hash; creates --out. The
+// seeds are left to the command (their defaults differ).
+study::StudyContext studyContext(const StudyFlags& f, const std::vector<std::string>& argv);
+study::StudyReporter studyReporter();
+
+}  // namespace twofacets::cli

@@ -1,0 +1,244 @@
+#include "study/point.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "claims/evaluate.hpp"
+#include "claims/report.hpp"
+#include "config/spec.hpp"
+#include "core/error.hpp"
+#include "run/output.hpp"
+#include "study/csv.hpp"
+#include "twofacets/version_info.hpp"
+
+namespace twofacets::study {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+struct ResolvedPair {
+  PlanPair pair;
+  RunConfig config;
+};
+
+std::vector<ResolvedPair> resolvePairs(const StudyContext& ctx, const std::vector<std::string>& sets,
+                                       const std::vector<std::pair<std::string, std::vector<std::string>>>& scenarioSets = {}) {
+  std::vector<ResolvedPair> out;
+  for (const auto& pair : ctx.plan.pairs()) {
+    std::vector<std::string> all = sets;
+    for (const auto& [scenario, extra] : scenarioSets)
+      if (scenario == pair.scenario) all.insert(all.end(), extra.begin(), extra.end());
+    out.push_back({pair, resolveRun(ctx.specDir, pair.scenario, pair.agent, all)});
+  }
+  return out;
+}
+
+// Every claim must read a pair the plan runs: there is no results folder to fall back on.
+void requirePairsOfClaims(const claims::ClaimsFile& file, const std::vector<PlanPair>& pairs, const std::string& plan) {
+  for (const auto& c : file.claims)
+    for (const auto& a : c.agents) {
+      bool found = false;
+      for (const auto& p : pairs) found = found || (p.scenario == c.scenario && p.agent == a);
+      if (!found)
+        throw InputError(c.where + ": claim " + c.id + " reads (" + c.scenario + ", " + a + "), which " + plan +
+                         " does not run");
+    }
+}
+
+// Everything a point's verdicts depend on. Two points with equal inputs have equal outputs.
+ordered_json inputsJson(const StudyContext& ctx, const PointSpec& point, const std::vector<ResolvedPair>& pairs) {
+  ordered_json j;
+  j["sets"] = point.sets;
+  ordered_json perScenario = ordered_json::object();
+  for (const auto& [scenario, extra] : point.scenarioSets) perScenario[scenario] = extra;
+  j["scenario_sets"] = perScenario;
+  j["seeds"] = {{"first", ctx.seeds.first}, {"last", ctx.seeds.last}, {"count", ctx.seeds.count()}};
+  j["root_seed"] = ctx.rootSeed;
+  j["power_replicates"] = ctx.powerReplicates;
+  j["plan"] = {{"file", ctx.plan.file}, {"sha256", sha256File(ctx.plan.file)}};
+  j["study"] = {{"file", ctx.studyFile}, {"sha256", ctx.studySha256}};
+  j["claims"] = {{"file", point.claims.path}, {"sha256", point.claims.sha256}};
+  ordered_json extra = ordered_json::object();
+  for (const auto& [k, v] : point.extraInputs) extra[k] = v;
+  j["extra"] = extra;
+  std::set<std::string> files;
+  for (const auto& p : pairs) files.insert(p.config.files.begin(), p.config.files.end());
+  ordered_json hashes = ordered_json::object();
+  for (const auto& f : files) hashes[f] = sha256File(f);
+  j["spec_files_sha256"] = hashes;
+  return j;
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// True when FOLDER holds a complete point (manifest written last, outputs' hashes recorded)
+// under the same inputs.
+bool reusable(const std::string& folder, const ordered_json& inputs) {
+  const std::string text = readText(folder + "/manifest.json");
+  if (text.empty()) return false;
+  try {
+    const auto m = ordered_json::parse(text);
+    if (m.at("inputs") != inputs) return false;
+    for (const auto& [file, sha] : m.at("outputs").items())
+      if (!fs::exists(folder + "/" + file) || sha256File(folder + "/" + file) != sha.get<std::string>()) return false;
+    return true;
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
+}
+
+// Copies a complete point with the same inputs into `folder` (manifest last, renamed).
+void copyPoint(const std::string& from, const std::string& folder, const std::string& name) {
+  for (const char* file : {"claims.json", "claims.csv"}) writeFileAtomic(folder + "/" + file, readText(from + "/" + file));
+  auto m = ordered_json::parse(readText(from + "/manifest.json"));
+  m["point"] = name;
+  m["copied_from"] = from;
+  writeFileAtomic(folder + "/manifest.json", m.dump(2) + "\n");
+}
+
+void createFolder(const std::string& folder) {
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec || !fs::is_directory(folder)) throw InputError("--out: cannot create the folder " + folder);
+}
+
+}  // namespace
+
+VerdictCounts countVerdicts(const std::vector<ClaimRow>& rows) {
+  VerdictCounts c;
+  for (const auto& r : rows) {
+    if (r.verdict == claims::verdictName(claims::Verdict::reproduced)) ++c.reproduced;
+    else if (r.verdict == claims::verdictName(claims::Verdict::notReproduced)) ++c.notReproduced;
+    else ++c.inconclusive;
+  }
+  return c;
+}
+
+void checkSets(const StudyContext& ctx, const std::vector<std::string>& sets) {
+  for (const auto& p : resolvePairs(ctx, sets)) (void)buildScenario(p.config.scenario);
+}
+
+claims::EpochTable epochTableOf(const std::string& path, const std::string& scenario, const std::string& agent,
+                                const std::vector<SeedResult>& results) {
+  claims::EpochTable t;
+  t.path = path;
+  t.scenario = scenario;
+  t.agent = agent;
+  t.epochs = results.empty() ? 0 : static_cast<int>(results.front().epochs.size());
+  for (const auto& r : results) {
+    if (static_cast<int>(r.epochs.size()) != t.epochs) throw InputError(path + ": seeds with different epoch counts");
+    t.seeds.push_back(r.seed);
+    for (const auto& e : r.epochs) {
+      t.steps.push_back(e.steps);
+      t.reachedGoal.push_back(e.reachedGoal ? 1 : 0);
+      t.estimationError.push_back(e.estimationError);
+    }
+  }
+  return t;
+}
+
+PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const PointProgressFn& progress) {
+  const auto pairs = resolvePairs(ctx, point.sets, point.scenarioSets);
+  std::vector<PlanPair> planPairs;
+  for (const auto& p : pairs) planPairs.push_back(p.pair);
+  requirePairsOfClaims(point.claims, planPairs, ctx.plan.file);
+  const ordered_json inputs = inputsJson(ctx, point, pairs);
+  const std::string csvPath = point.folder + "/claims.csv";
+  if (reusable(point.folder, inputs)) return {readClaimRows(csvPath), false};
+  createFolder(point.folder);
+  std::error_code ec;
+  fs::remove(point.folder + "/manifest.json", ec);  // the outputs below are not this manifest's
+  for (const auto& other : point.reuseFrom)
+    if (other != point.folder && reusable(other, inputs)) {
+      copyPoint(other, point.folder, point.name);
+      return {readClaimRows(csvPath), false};
+    }
+
+  claims::TableCache cache(point.folder);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const auto& p = pairs[i];
+    const Scenario scenario = buildScenario(p.config.scenario);
+    const ProgressFn seedProgress = [&](std::uint64_t done, std::uint64_t total) {
+      if (progress) progress(i, pairs.size(), done, total);
+    };
+    const auto results = runSeeds(scenario, p.config.agent, p.config.rootSeed, ctx.seeds, ctx.threads, seedProgress);
+    cache.put(epochTableOf(claims::epochsPath(point.folder, p.pair.scenario, p.pair.agent), p.pair.scenario,
+                           p.pair.agent, results));
+  }
+  claims::EvaluateOptions options;
+  options.rootSeed = ctx.rootSeed;
+  options.powerReplicates = ctx.powerReplicates;
+  options.threads = ctx.threads;
+  const auto ev = claims::evaluateClaims(point.claims, cache, options);
+  writeFileAtomic(claims::sidecarPath(csvPath), claims::claimsJson(ev));
+  writeFileAtomic(csvPath, claims::claimsCsv(ev));
+
+  ordered_json m;
+  m["tool"] = "twofacets";
+  m["version"] = build::kVersion;
+  m["git_commit"] = build::kGitCommit;
+  m["command"] = ctx.argv;
+  m["threads"] = ctx.threads;
+  m["point"] = point.name;
+  m["note"] = "per-seed results were kept in memory only (no epochs.csv); inputs are compared on resume";
+  m["inputs"] = inputs;
+  m["outputs"] = {{"claims.csv", sha256File(csvPath)}, {"claims.json", sha256File(claims::sidecarPath(csvPath))}};
+  writeFileAtomic(point.folder + "/manifest.json", m.dump(2) + "\n");
+  return {readClaimRows(csvPath), true};
+}
+
+std::vector<ClaimRow> readClaimRows(const std::string& path) {
+  const std::string text = readText(path);
+  if (text.empty()) throw InputError(path + ": cannot read the claims table");
+  const auto records = parseCsv(text, path);
+  if (records.empty() || joinCsvHeader(records.front()) != claims::kClaimsHeader)
+    throw InputError(path + ":1: not a claims table (expected the header " + std::string(claims::kClaimsHeader) + ")");
+  std::vector<ClaimRow> rows;
+  for (std::size_t i = 1; i < records.size(); ++i) {
+    const auto& r = records[i];
+    if (r.size() != 11) throw InputError(path + ": record " + std::to_string(i + 1) + " has " + std::to_string(r.size()) + " fields, expected 11");
+    rows.push_back({r[0], r[2], r[6], r[7], r[8], r[5], r[10]});
+  }
+  return rows;
+}
+
+
+PointOutcome runPoint(const StudyContext& ctx, const PointSpec& point, std::size_t index, std::size_t total,
+                      const StudyReporter& reporter) {
+  const auto start = std::chrono::steady_clock::now();
+  const PointProgressFn progress = [&](std::size_t pair, std::size_t pairs, std::uint64_t done, std::uint64_t seeds) {
+    if (reporter.progress) reporter.progress(point.name, index, total, pair, pairs, done, seeds);
+  };
+  PointOutcome out = ensurePoint(ctx, point, progress);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (reporter.line) {
+    const auto c = countVerdicts(out.rows);
+    char text[512];
+    std::snprintf(text, sizeof text, "[%zu/%zu] %s: %d reproduced, %d not reproduced, %d inconclusive (", index + 1,
+                  total, point.name.c_str(), c.reproduced, c.notReproduced, c.inconclusive);
+    std::string line = text;
+    if (out.computed) {
+      std::snprintf(text, sizeof text, "computed in %.1f s)", seconds);
+      line += text;
+    } else {
+      line += "found in " + point.folder + ")";
+    }
+    reporter.line(line);
+  }
+  return out;
+}
+
+}  // namespace twofacets::study

@@ -1,0 +1,26 @@
+#include "study/register.hpp"
+
+#include <fstream>
+#include <regex>
+
+#include "core/error.hpp"
+
+namespace twofacets::study {
+
+std::vector<RegisterEntry> readRegister(const std::string& specDir) {
+  const std::string path = specDir + "/ambiguities.md";
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the ambiguity register");
+  const std::regex head(R"(^## (A[0-9]+): .+)");
+  const std::regex sw(R"(^Switch: `([^`]+)`)");
+  std::vector<RegisterEntry> out;
+  std::smatch m;
+  for (std::string line; std::getline(in, line);) {
+    if (std::regex_match(line, m, head)) out.push_back({m[1].str(), {}});
+    else if (std::regex_search(line, m, sw) && !out.empty()) out.back().switches.push_back(m[1].str());
+  }
+  if (out.empty()) throw InputError(path + ": no entry '## A<n>: ...' found");
+  return out;
+}
+
+}  // namespace twofacets::study

@@ -1,0 +1,186 @@
+#include "study/sensitivity.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include <nlohmann/json.hpp>
+
+#include "run/output.hpp"
+#include "study/csv.hpp"
+#include "twofacets/version_info.hpp"
+
+namespace twofacets::study {
+namespace {
+
+std::string joinedSets(const std::vector<std::string>& sets) {
+  std::string out;
+  for (const auto& s : sets) out += (out.empty() ? "" : ";") + s;
+  return out;
+}
+
+bool sharesKey(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  const auto ka = setKeys(a), kb = setKeys(b);
+  return std::any_of(ka.begin(), ka.end(), [&](const std::string& k) { return std::find(kb.begin(), kb.end(), k) != kb.end(); });
+}
+
+// The sets of the readings `chosen` (indices into plan.readings), in file order.
+std::vector<std::string> combinedSets(const SensitivityPlan& plan, std::vector<std::size_t> chosen) {
+  std::sort(chosen.begin(), chosen.end());
+  std::vector<std::string> sets;
+  for (auto i : chosen) sets.insert(sets.end(), plan.readings[i].sets.begin(), plan.readings[i].sets.end());
+  return sets;
+}
+
+std::string combinedAmbiguities(const SensitivityPlan& plan, std::vector<std::size_t> chosen) {
+  std::sort(chosen.begin(), chosen.end());
+  std::string out;
+  for (auto i : chosen) out += (out.empty() ? "" : ";") + plan.readings[i].ambiguity;
+  return out;
+}
+
+std::string manifestJson(const StudyContext& ctx, const SensitivityPlan& plan, const claims::ClaimsFile& claims,
+                         const SensitivityResult& r) {
+  nlohmann::ordered_json j;
+  j["tool"] = "twofacets";
+  j["version"] = build::kVersion;
+  j["git_commit"] = build::kGitCommit;
+  j["command"] = ctx.argv;
+  j["study"] = "sensitivity to the ambiguity register (issue 4 item 6)";
+  j["plan"] = {{"file", plan.file}, {"sha256", plan.sha256}};
+  j["figures"] = {{"file", ctx.plan.file}, {"sha256", sha256File(ctx.plan.file)}};
+  j["claims"] = {{"file", claims.path}, {"sha256", claims.sha256}};
+  j["seeds"] = {{"first", ctx.seeds.first}, {"last", ctx.seeds.last}, {"count", ctx.seeds.count()}};
+  j["root_seed"] = ctx.rootSeed;
+  j["power_replicates"] = ctx.powerReplicates;
+  j["post_hoc"] = kPostHocNote;
+  j["search"] = "spec/algorithms.md Y1: greedy forward selection over the readings that alone reproduce more claims "
+                "than the defaults, by count then file order, at most one reading per switch key";
+  nlohmann::ordered_json points = nlohmann::ordered_json::array();
+  for (const auto& row : r.rows) points.push_back({{"reading", row.id}, {"sets", row.sets}});
+  j["points"] = points;
+  nlohmann::ordered_json unvaried = nlohmann::ordered_json::object();
+  for (const auto& u : plan.unvaried) unvaried[u.key] = u.why;
+  j["unvaried_switches"] = unvaried;
+  return j.dump(2) + "\n";
+}
+
+std::string searchCsv(const SensitivityResult& r) {
+  std::string out = "step,added,settings,reproduced,kept,note\n";
+  for (std::size_t i = 0; i < r.search.size(); ++i) {
+    const auto& s = r.search[i];
+    out += std::to_string(i + 1) + "," + csvField(s.added) + "," + csvField(joinedSets(s.sets)) + "," +
+           std::to_string(s.reproduced) + "," + (s.kept ? "true" : "false") + "," + csvField(s.note) + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+SensitivityResult runSensitivity(const StudyContext& ctx, const SensitivityPlan& plan, const claims::ClaimsFile& claims,
+                                 const std::string& out, const StudyReporter& reporter) {
+  SensitivityResult result;
+  const std::size_t total = plan.readings.size() + 2;
+  std::size_t index = 0;
+  std::vector<std::string> evaluated;  // folders, for the search's reuse
+  auto point = [&](const std::string& folder, const std::string& name, const std::vector<std::string>& sets,
+                   std::size_t shown, std::size_t of) {
+    PointSpec p{folder, name, sets, claims, {}, evaluated, {}};
+    auto outcome = runPoint(ctx, p, shown, of, reporter);
+    evaluated.push_back(folder);
+    return outcome.rows;
+  };
+  auto makeRow = [](std::string id, std::string amb, std::string label, std::vector<std::string> sets,
+                    std::vector<ClaimRow> rows) {
+    ReadingResult r{std::move(id), std::move(amb), std::move(label), std::move(sets), std::move(rows), {}};
+    r.counts = countVerdicts(r.rows);
+    return r;
+  };
+
+  result.rows.push_back(makeRow("default", "", "the defaults of spec/ambiguities.md", {},
+                                point(out + "/default", "default", {}, index++, total)));
+  for (const auto& reading : plan.readings)
+    result.rows.push_back(makeRow(reading.id, reading.ambiguity, reading.label, reading.sets,
+                                  point(out + "/" + reading.id, reading.id, reading.sets, index++, total)));
+
+  // The search (Y1). result.rows[i + 1] is plan.readings[i].
+  const int base = result.rows.front().counts.reproduced;
+  std::vector<std::size_t> candidates;
+  for (std::size_t i = 0; i < plan.readings.size(); ++i)
+    if (result.rows[i + 1].counts.reproduced > base) candidates.push_back(i);
+  std::stable_sort(candidates.begin(), candidates.end(), [&](std::size_t a, std::size_t b) {
+    return result.rows[a + 1].counts.reproduced > result.rows[b + 1].counts.reproduced;
+  });
+  std::vector<std::size_t> chosen;
+  int bestCount = base;
+  if (!candidates.empty()) {
+    chosen.push_back(candidates.front());
+    bestCount = result.rows[candidates.front() + 1].counts.reproduced;
+    result.search.push_back({plan.readings[candidates.front()].id, plan.readings[candidates.front()].sets, bestCount,
+                             true, "the candidate that alone reproduces the most claims"});
+  }
+  for (std::size_t c = 1; c < candidates.size(); ++c) {
+    const auto& reading = plan.readings[candidates[c]];
+    const auto current = combinedSets(plan, chosen);
+    if (sharesKey(current, reading.sets)) {
+      result.search.push_back({reading.id, current, bestCount, false, "sets a key the combination already sets"});
+      continue;
+    }
+    auto trial = chosen;
+    trial.push_back(candidates[c]);
+    const auto sets = combinedSets(plan, trial);
+    const std::string name = "search/" + std::to_string(result.search.size() + 1) + "-" + reading.id;
+    const auto rows = point(out + "/" + name, name, sets, index, total);
+    const int count = countVerdicts(rows).reproduced;
+    const bool kept = count > bestCount;
+    result.search.push_back({reading.id, sets, count, kept,
+                             kept ? "reproduces more claims than the combination without it" : "no gain: dropped"});
+    if (kept) {
+      chosen = trial;
+      bestCount = count;
+    }
+  }
+  const auto bestSets = combinedSets(plan, chosen);
+  result.rows.push_back(makeRow("best", combinedAmbiguities(plan, chosen),
+                                "post hoc: the combination that reproduced the most claims (exploratory)", bestSets,
+                                point(out + "/best", "best", bestSets, total - 1, total)));
+
+  writeFileAtomic(out + "/readings.csv", readingsCsv(result));
+  writeFileAtomic(out + "/verdicts.csv", verdictsCsv(result));
+  writeFileAtomic(out + "/table.csv", tableCsv(result));
+  writeFileAtomic(out + "/search.csv", searchCsv(result));
+  writeFileAtomic(out + "/manifest.json", manifestJson(ctx, plan, claims, result));
+  return result;
+}
+
+std::string readingsCsv(const SensitivityResult& r) {
+  std::string out = std::string(kReadingsHeader) + "\n";
+  for (const auto& row : r.rows)
+    out += row.id + "," + csvField(row.ambiguity) + "," + csvField(row.label) + "," + csvField(joinedSets(row.sets)) +
+           "," + std::to_string(row.counts.reproduced) + "," + std::to_string(row.counts.notReproduced) + "," +
+           std::to_string(row.counts.inconclusive) + "\n";
+  return out;
+}
+
+std::string verdictsCsv(const SensitivityResult& r) {
+  std::string out = std::string(kVerdictsHeader) + "\n";
+  for (const auto& row : r.rows)
+    for (const auto& c : row.rows)
+      out += c.claim + "," + row.id + "," + c.verdict + "," + c.effect + "," + c.ciLow + "," + c.ciHigh + "," +
+             c.pAdjusted + "\n";
+  return out;
+}
+
+std::string tableCsv(const SensitivityResult& r) {
+  std::string out = "claim";
+  for (const auto& row : r.rows) out += "," + row.id;
+  out += "\n";
+  const auto& first = r.rows.front().rows;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    out += first[i].claim;
+    for (const auto& row : r.rows) out += "," + row.rows.at(i).verdict;
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace twofacets::study

@@ -1,0 +1,56 @@
+#pragma once
+// Item 6 of issue 4: the whole claims family under the defaults, under each alternative reading
+// of the ambiguity register one at a time, and under the combination of readings that
+// reproduces the most claims (a post hoc, exploratory search: reproduce/README.md).
+#include <string>
+#include <vector>
+
+#include "claims/claim.hpp"
+#include "study/point.hpp"
+#include "study/sensitivity_plan.hpp"
+
+namespace twofacets::study {
+
+struct ReadingResult {
+  std::string id, ambiguity, label;
+  std::vector<std::string> sets;
+  std::vector<ClaimRow> rows;
+  VerdictCounts counts;
+};
+
+// One step of the search: the combination tried, its count, whether it was kept.
+struct SearchStep {
+  std::string added;  // the reading tried on top of the current combination
+  std::vector<std::string> sets;
+  int reproduced = 0;
+  bool kept = false;
+  std::string note;   // why it was skipped or kept
+};
+
+struct SensitivityResult {
+  std::vector<ReadingResult> rows;  // default, the readings in file order, best
+  std::vector<SearchStep> search;
+};
+
+// Runs (or finds) every point under OUT: OUT/default, OUT/<reading>, OUT/search/<k>-<id>,
+// OUT/best; then writes OUT/readings.csv, verdicts.csv, table.csv, search.csv, manifest.json.
+//
+// The search (spec/algorithms.md Y1): candidates are the readings that reproduce more claims
+// than the defaults, ordered by that count (more first; ties in file order). The combination
+// starts as the first candidate; each further candidate that sets none of the combination's
+// keys is added if the combination with it reproduces strictly more claims. "best" is the
+// final combination (the defaults if there is no candidate).
+SensitivityResult runSensitivity(const StudyContext& ctx, const SensitivityPlan& plan, const claims::ClaimsFile& claims,
+                                 const std::string& out, const StudyReporter& reporter);
+
+inline constexpr const char* kReadingsHeader = "reading,ambiguity,label,settings,reproduced,not_reproduced,inconclusive";
+inline constexpr const char* kVerdictsHeader = "claim,reading,verdict,effect,ci_low,ci_high,p_adjusted";
+inline constexpr const char* kPostHocNote =
+    "The 'best' combination is chosen after seeing the results (post hoc): it is exploratory, not a confirmatory "
+    "reproduction; only the 'default' row tests the pre-registered claims as registered.";
+
+std::string readingsCsv(const SensitivityResult& r);
+std::string verdictsCsv(const SensitivityResult& r);
+std::string tableCsv(const SensitivityResult& r);
+
+}  // namespace twofacets::study

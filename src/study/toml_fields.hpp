@@ -1,0 +1,35 @@
+#pragma once
+// Typed fields of the study plans (reproduce/sensitivity.toml, reproduce/robustness.toml);
+// every error is a one-line InputError starting with the value's (or table's) file:line:col.
+#include <cstdint>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <toml.hpp>
+
+namespace twofacets::study {
+
+struct TomlTable {
+  const toml::value& value;
+  std::string file;
+  std::string what;  // "[[reading]]", "the plan", for messages
+
+  [[noreturn]] void fail(const toml::value& at, const std::string& why) const;
+  void allowOnly(const std::set<std::string>& keys) const;
+  bool has(const std::string& key) const;
+  const toml::value& get(const std::string& key) const;  // a missing key fails at the table
+  std::string text(const std::string& key) const;
+  std::int64_t integer(const std::string& key, std::int64_t min, std::int64_t max) const;
+  double number(const std::string& key, double min, double max) const;  // ints accepted
+  // An array of strings (may be empty if allowEmpty), each with its value for messages.
+  std::vector<std::pair<std::string, const toml::value*>> texts(const std::string& key, bool allowEmpty) const;
+  // An array of tables ([[name]]); missing gives none.
+  std::vector<const toml::value*> tables(const std::string& key) const;
+};
+
+// Letters, digits, '.', '_', '-' only, not starting with '.': safe as a folder name.
+bool isFileNameSafe(const std::string& id);
+
+}  // namespace twofacets::study

@@ -8,6 +8,11 @@ foreach(area IN LISTS TWOFACETS_UNIT_TESTS)
   target_include_directories(${area}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 target_link_libraries(output_test PRIVATE nlohmann_json::nlohmann_json)
+# The studies of issue 4 items 6-7: the maze generator and src/study's parts.
+foreach(area IN ITEMS generate study)
+  twofacets_add_test(${area}_test unit ${area}_test.cpp)
+  target_include_directories(${area}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()
 
 add_test(NAME cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:twofacets>

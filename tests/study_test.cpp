@@ -1,0 +1,102 @@
+// The studies' building blocks (src/study): RFC 4180 reading, in-memory tables equal to what the
+// claims code reads from epochs.csv, verdict counts, Clopper-Pearson shares, the register reader.
+#include <gtest/gtest.h>
+
+#include "claims/epochs_table.hpp"
+#include "config/spec.hpp"
+#include "run/output.hpp"
+#include "study/csv.hpp"
+#include "study/point.hpp"
+#include "study/register.hpp"
+#include "study/robustness.hpp"
+#include "test_util.hpp"
+
+namespace twofacets::study {
+namespace {
+
+TEST(StudyCsv, QuotedFieldsRoundTrip) {
+  const std::string text = "a,b,c\r\n1,\"x, \"\"y\"\"\nz\",\n\"\",2,3";
+  const auto r = parseCsv(text, "t.csv");
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(r[0], (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(r[1], (std::vector<std::string>{"1", "x, \"y\"\nz", ""}));
+  EXPECT_EQ(r[2], (std::vector<std::string>{"", "2", "3"}));
+  EXPECT_EQ(parseCsv(csvField("x, \"y\"\nz") + "\n", "t.csv")[0][0], "x, \"y\"\nz");
+  EXPECT_EQ(csvField("plain"), "plain");
+}
+
+TEST(StudyCsv, MalformedQuotesAreErrorsWithTheLine) {
+  EXPECT_TRUE(test::startsWith(test::inputErrorOf([] { parseCsv("a\nb\"c\n", "t.csv"); }), "t.csv:2:"));
+  EXPECT_TRUE(test::startsWith(test::inputErrorOf([] { parseCsv("\"open\n", "t.csv"); }), "t.csv:2:"));
+  EXPECT_TRUE(test::startsWith(test::inputErrorOf([] { parseCsv("\"a\"b\n", "t.csv"); }), "t.csv:1:"));
+}
+
+// The studies never write epochs.csv: the in-memory table must hold exactly what the claims
+// code would read back from the file `twofacets sweep`/`run` writes for the same results.
+TEST(StudyPoint, InMemoryTableEqualsTheTableReadFromEpochsCsv) {
+  test::TempDir dir;
+  const RunConfig c = resolveRun(test::specDir(), "S2", "rbdae", {"epoch.count=30", "maze.change_epoch=16"});
+  const Scenario s = buildScenario(c.scenario);
+  const auto results = runSeeds(s, c.agent, c.rootSeed, {3, 7}, 2);
+  const std::string path = dir.path() + "/epochs.csv";
+  writeFileAtomic(path, epochsCsv(s, c.agent, results));
+  const auto fromFile = claims::readEpochTable(path, "S2", "rbdae");
+  const auto inMemory = epochTableOf(path, "S2", "rbdae", results);
+  EXPECT_EQ(inMemory.seeds, fromFile.seeds);
+  EXPECT_EQ(inMemory.epochs, fromFile.epochs);
+  EXPECT_EQ(inMemory.steps, fromFile.steps);
+  EXPECT_EQ(inMemory.reachedGoal, fromFile.reachedGoal);
+  EXPECT_EQ(inMemory.estimationError, fromFile.estimationError);  // bitwise: the CSV round-trips
+}
+
+TEST(StudyPoint, ClaimRowsAreReadBackAndCounted) {
+  test::TempDir dir;
+  const std::string path = dir.write(
+      "claims.csv",
+      "claim,statement,verdict,statistic,p_value,p_adjusted,effect,ci_low,ci_high,n_seeds,power\n"
+      "C1,\"a, \"\"quoted\"\" one\",reproduced,1,0.001,0.01,2.5,1,4,10,0.9\n"
+      "C2,b,not_reproduced,1,0.5,1,-1,-2,0,10,0.1\n"
+      "C3,c,inconclusive,1,0.2,0.4,0.5,-1,2,10,0.3\n");
+  const auto rows = readClaimRows(path);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].claim, "C1");
+  EXPECT_EQ(rows[0].effect, "2.5");
+  EXPECT_EQ(rows[0].pAdjusted, "0.01");
+  EXPECT_EQ(rows[2].power, "0.3");
+  const auto c = countVerdicts(rows);
+  EXPECT_EQ(c.reproduced, 1);
+  EXPECT_EQ(c.notReproduced, 1);
+  EXPECT_EQ(c.inconclusive, 1);
+  const std::string bad = dir.write("bad.csv", "claim,verdict\nC1,reproduced\n");
+  EXPECT_TRUE(test::startsWith(test::inputErrorOf([&] { readClaimRows(bad); }), bad + ":1:"));
+}
+
+TEST(StudyShares, ClopperPearsonOverTriples) {
+  std::vector<TripleResult> triples(10);
+  for (std::size_t k = 0; k < triples.size(); ++k)
+    triples[k].rows = {{"C1", k < 7 ? "reproduced" : "inconclusive", "", "", "", "", ""},
+                       {"C2", "not_reproduced", "", "", "", "", ""}};
+  const auto s = claimShares(triples, 0.95);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].reproduced, 7);
+  EXPECT_EQ(s[0].inconclusive, 3);
+  EXPECT_DOUBLE_EQ(s[0].share, 0.7);
+  // 7 of 10 at 95%: [0.3475, 0.9333] (Clopper & Pearson's tables).
+  EXPECT_NEAR(s[0].ciLow, 0.3475, 1e-4);
+  EXPECT_NEAR(s[0].ciHigh, 0.9333, 1e-4);
+  EXPECT_EQ(s[1].reproduced, 0);
+  EXPECT_EQ(s[1].ciLow, 0.0);
+}
+
+TEST(StudyRegister, ReadsEveryEntryWithItsSwitches) {
+  const auto entries = readRegister(test::specDir());
+  ASSERT_GE(entries.size(), 16u);
+  EXPECT_EQ(entries[5].id, "A6");
+  EXPECT_EQ(entries[5].switches, (std::vector<std::string>{"detector.test"}));
+  EXPECT_EQ(entries[3].switches, (std::vector<std::string>{"recency.weight", "detector.alpha"}));
+  test::TempDir dir;
+  EXPECT_FALSE(test::inputErrorOf([&] { readRegister(dir.path()); }).empty());
+}
+
+}  // namespace
+}  // namespace twofacets::study

@@ -19,6 +19,8 @@ target_sources(twofacets_core PRIVATE
 target_sources(twofacets_core PRIVATE maze/generate.cpp
   study/csv.cpp study/toml_fields.cpp study/register.cpp study/point.cpp study/sensitivity_plan.cpp
   study/sensitivity.cpp study/robustness_plan.cpp study/robustness.cpp)  # issue 4 items 6-7
+target_sources(twofacets_core PRIVATE tex/latex.cpp tex/csv_table.cpp tex/claims_table.cpp tex/register_table.cpp
+  tex/figures.cpp tex/provenance.cpp tex/findings.cpp tex/studies.cpp)  # the generated report (issue 5)
 add_dependencies(twofacets_core twofacets_version_info)
 target_compile_features(twofacets_core PUBLIC cxx_std_20)
 target_include_directories(twofacets_core PUBLIC
@@ -34,5 +36,6 @@ target_sources(twofacets PRIVATE cli/calibrate_command.cpp)
 target_sources(twofacets PRIVATE cli/sweep_command.cpp cli/merge_command.cpp)
 target_sources(twofacets PRIVATE cli/claims_command.cpp cli/aa_command.cpp cli/curves_command.cpp)
 target_sources(twofacets PRIVATE cli/sensitivity_command.cpp cli/robustness_command.cpp cli/mazes_command.cpp)
+target_sources(twofacets PRIVATE cli/tex_command.cpp)
 target_link_libraries(twofacets PRIVATE twofacets::core CLI11::CLI11 twofacets::warnings)
 set_target_properties(twofacets PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

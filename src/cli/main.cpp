@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   cli::Action curvesAction = cli::addCurves(app);
   cli::Action sensitivity = cli::addSensitivity(app, args);
   cli::Action robustness = cli::addRobustness(app, args);
+  cli::Action texAction = cli::addTex(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("curves")) return curvesAction();
     if (app.got_subcommand("sensitivity")) return sensitivity();
     if (app.got_subcommand("robustness")) return robustness();
+    if (app.got_subcommand("tex")) return texAction();
   } catch (const InputError& e) {
     std::cerr << "twofacets: " << e.what() << "\n";
     return 2;

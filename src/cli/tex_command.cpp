@@ -1,0 +1,135 @@
+// twofacets tex: the generated parts of the report (report/report.tex), written from the
+// results, the plan and the spec so the report's text holds no typed-in number. Each
+// subcommand computes all its files first and then writes them atomically.
+#include <filesystem>
+#include <optional>
+
+#include "claims/claims_file.hpp"
+#include "cli/commands.hpp"
+#include "config/spec.hpp"
+#include "core/error.hpp"
+#include "run/output.hpp"
+#include "run/plan.hpp"
+#include "tex/claims_table.hpp"
+#include "tex/figures.hpp"
+#include "tex/findings.hpp"
+#include "tex/latex.hpp"
+#include "tex/provenance.hpp"
+#include "tex/register_table.hpp"
+#include "tex/studies.hpp"
+
+namespace twofacets::cli {
+
+namespace {
+
+struct TexOptions {
+  std::string out, spec, figures = "reproduce/figures.toml", legends = "report/legends.toml";
+  std::string verdicts, claims, aa, registerFile, versions, command, date, findings, results, calibration, study;
+  std::vector<std::string> manifests, values;
+};
+
+void writeAll(const std::string& out, const tex::Files& files) {
+  for (const auto& [name, content] : files) {
+    const auto folder = std::filesystem::path(out + "/" + name).parent_path();
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (ec || !std::filesystem::is_directory(folder)) throw InputError(std::string("--out ") + out + ": cannot create " + folder.string());
+  }
+  for (const auto& [name, content] : files) writeFileAtomic(out + "/" + name, content);
+}
+
+std::string withHeader(const std::string& what, const std::string& inputs, const std::string& body) {
+  return tex::header(what, inputs) + body;
+}
+
+}  // namespace
+
+Action addTex(CLI::App& app) {
+  auto o = std::make_shared<TexOptions>();
+  auto* cmd = app.add_subcommand("tex", "Write the report's generated LaTeX (tables, macros, figure scripts) from the results");
+  cmd->require_subcommand(1);
+  auto outOption = [o](CLI::App* c) {
+    c->add_option("--out", o->out, "Output folder (created if missing)")->required();
+  };
+  auto* figures = cmd->add_subcommand("figures", "plan.mk, figures.tex and fig/*.gp, fig/maze-*.dat from the figures' plan");
+  figures->add_option("--figures", o->figures, "Plan file")->capture_default_str();
+  figures->add_option("--legends", o->legends, "Legend labels per agent preset")->capture_default_str();
+  figures->add_option("--spec", o->spec, "Spec folder (default: $TWOFACETS_SPEC_DIR or the source tree's spec/)");
+  outOption(figures);
+  auto* claimsCmd = cmd->add_subcommand("claims", "claims.tex, claims-table.tex (and aa-table.tex) from the verdicts");
+  claimsCmd->add_option("--verdicts", o->verdicts, "Verdicts CSV written by `twofacets claims`")->required();
+  claimsCmd->add_option("--claims", o->claims, "Claims file (default: spec/claims.toml of --spec)");
+  claimsCmd->add_option("--aa", o->aa, "A-vs-A CSV written by `twofacets aa`");
+  claimsCmd->add_option("--spec", o->spec, "Spec folder");
+  outOption(claimsCmd);
+  auto* reg = cmd->add_subcommand("register", "register.tex, register-table.tex from the ambiguity register's summary");
+  reg->add_option("--register", o->registerFile, "Register (default: ambiguities.md of --spec)");
+  reg->add_option("--spec", o->spec, "Spec folder");
+  outOption(reg);
+  auto* prov = cmd->add_subcommand("provenance", "provenance*.tex from the runs' manifests and package versions");
+  prov->add_option("--manifest", o->manifests, "A run's manifest.json (epochs.csv beside it); repeatable")->required();
+  prov->add_option("--versions", o->versions, "File of 'package version' lines");
+  prov->add_option("--command", o->command, "The command that built the report")->required();
+  prov->add_option("--date", o->date, "The date to print")->required();
+  prov->add_option("--value", o->values, "NAME=value, a setting the report quotes; repeatable");
+  outOption(prov);
+  auto* find = cmd->add_subcommand("findings", "findings.tex: the numbers the audit findings quote");
+  find->add_option("--findings", o->findings, "Findings file (report/findings.toml)")->required();
+  find->add_option("--results", o->results, "Results folder holding <scenario>/<agent>/epochs.csv")->required();
+  find->add_option("--calibration", o->calibration, "Concatenated `twofacets calibrate` CSV")->required();
+  outOption(find);
+  auto* sens = cmd->add_subcommand("sensitivity", "sensitivity.tex, sensitivity-table.tex, fig/sensitivity.csv");
+  sens->add_option("--study", o->study, "Output folder of `twofacets sensitivity`")->required();
+  outOption(sens);
+  auto* rob = cmd->add_subcommand("robustness", "robustness.tex from a robustness study's shares.csv");
+  rob->add_option("--study", o->study, "Output folder of `twofacets robustness`")->required();
+  outOption(rob);
+
+  return [=]() -> int {
+    const std::string spec = o->spec.empty() ? defaultSpecDir() : o->spec;
+    tex::Files files;
+    if (figures->parsed()) {
+      const Plan plan = loadPlan(o->figures, spec);
+      files = tex::figureFiles(plan, tex::readLegends(o->legends), o->legends, spec);
+    } else if (claimsCmd->parsed()) {
+      const std::string claimsFile = o->claims.empty() ? spec + "/claims.toml" : o->claims;
+      const auto claims = claims::readClaimsFile(claimsFile);
+      const auto verdicts = tex::readCsvTable(o->verdicts);
+      std::optional<tex::CsvTable> aa;
+      if (!o->aa.empty()) aa = tex::readCsvTable(o->aa);
+      const auto t = tex::claimsTex(claims, verdicts, aa ? &*aa : nullptr);
+      const std::string inputs = o->verdicts + " and " + claimsFile;
+      files["claims.tex"] = withHeader("Verdicts, one entry per claim", inputs, t.defs);
+      files["claims-table.tex"] = withHeader("Rows of the claims table", inputs, t.table);
+      if (aa) files["aa-table.tex"] = withHeader("Rows of the A-vs-A table", o->aa, t.aa);
+    } else if (reg->parsed()) {
+      const std::string file = o->registerFile.empty() ? spec + "/ambiguities.md" : o->registerFile;
+      const auto t = tex::registerTex(tex::readText(file), file);
+      files["register.tex"] = withHeader("The register's size", file, t.defs);
+      files["register-table.tex"] = withHeader("Rows of the register summary", file, t.table);
+    } else if (prov->parsed()) {
+      tex::ProvenanceInput in{o->manifests, o->versions.empty() ? "" : tex::readText(o->versions), o->command, o->date, o->values};
+      const auto t = tex::provenanceTex(in);
+      files["provenance.tex"] = withHeader("Provenance", "the runs' manifests", t.defs);
+      files["provenance-runs.tex"] = withHeader("Rows: runs", "the runs' manifests", t.runs);
+      files["provenance-commands.tex"] = withHeader("Items: commands", "the runs' manifests", t.commands);
+      files["provenance-versions.tex"] = withHeader("Rows: packages", o->versions, t.versions);
+    } else if (find->parsed()) {
+      files["findings.tex"] =
+          tex::findingsTex(o->findings, o->results) + tex::calibrationTex(o->calibration);
+    } else if (sens->parsed()) {
+      const auto t = tex::sensitivityTex(tex::readCsvTable(o->study + "/readings.csv"),
+                                         tex::readCsvTable(o->study + "/table.csv"));
+      files["sensitivity.tex"] = withHeader("Sensitivity study", o->study, t.defs);
+      files["sensitivity-table.tex"] = withHeader("Rows: readings", o->study + "/readings.csv", t.table);
+      files["fig/sensitivity.csv"] = t.heatmap;
+    } else if (rob->parsed()) {
+      files["robustness.tex"] =
+          withHeader("Robustness study", o->study, tex::robustnessTex(tex::readCsvTable(o->study + "/shares.csv")));
+    }
+    writeAll(o->out, files);
+    return 0;
+  };
+}
+
+}  // namespace twofacets::cli

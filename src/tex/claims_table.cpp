@@ -1,0 +1,106 @@
+#include "tex/claims_table.hpp"
+
+#include <map>
+
+#include "core/error.hpp"
+#include "tex/latex.hpp"
+
+namespace twofacets::tex {
+
+std::string verdictWords(const std::string& verdict) {
+  if (verdict == "reproduced" || verdict == "inconclusive") return verdict;
+  if (verdict == "not_reproduced") return "not reproduced";
+  throw InputError(std::string("verdict '") + verdict + "': expected reproduced, not_reproduced or inconclusive");
+}
+
+namespace {
+
+// The verdict with its colour (report.tex defines \tfverdict{word}{text}).
+std::string verdictCell(const std::string& verdict) {
+  return std::string("\\tfverdict{") + verdict + "}{" + verdictWords(verdict) + "}";
+}
+
+std::map<std::string, std::size_t> rowsById(const CsvTable& t, const std::string& idColumn) {
+  std::map<std::string, std::size_t> rows;
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    if (!rows.emplace(t.text(r, idColumn), r).second)
+      throw InputError(t.where(r) + ": claim " + t.text(r, idColumn) + " appears twice");
+  return rows;
+}
+
+// The alternative hypothesis in words: "effect > 1.3" or "effect < -0.9".
+std::string hypothesis(const claims::Claim& c) {
+  const double bound = c.direction == claims::Direction::greater ? c.minEffect : -c.minEffect;
+  return std::string(c.direction == claims::Direction::greater ? "$>$ " : "$<$ ") + number(bound);
+}
+
+}  // namespace
+
+ClaimsTex claimsTex(const claims::ClaimsFile& claims, const CsvTable& verdicts, const CsvTable* aa) {
+  const auto byId = rowsById(verdicts, "claim");
+  for (const auto& [id, row] : byId) {
+    bool known = false;
+    for (const auto& c : claims.claims) known = known || c.id == id;
+    if (!known) throw InputError(verdicts.where(row) + ": claim " + id + " is not in " + claims.path);
+  }
+  ClaimsTex out;
+  std::map<std::string, int> counts{{"reproduced", 0}, {"not_reproduced", 0}, {"inconclusive", 0}};
+  std::size_t seedsMin = 0, seedsMax = 0;
+  for (const auto& c : claims.claims) {
+    const auto it = byId.find(c.id);
+    if (it == byId.end()) throw InputError(verdicts.path + ": no row for claim " + c.id + " of " + claims.path);
+    const std::size_t r = it->second;
+    const std::string verdict = verdicts.text(r, "verdict");
+    verdictWords(verdict);  // rejects an unknown verdict
+    ++counts[verdict];
+    const auto seeds = static_cast<std::size_t>(verdicts.number(r, "n_seeds"));
+    seedsMin = seedsMin == 0 ? seeds : std::min(seedsMin, seeds);
+    seedsMax = std::max(seedsMax, seeds);
+    const std::string effect = number(verdicts.number(r, "effect"));
+    const std::string interval =
+        std::string("[") + number(verdicts.number(r, "ci_low")) + ", " + number(verdicts.number(r, "ci_high")) + "]";
+    const std::string p = pValue(verdicts.number(r, "p_adjusted"));
+    const std::string power = number(verdicts.number(r, "power"), 2);
+    out.defs += define("verdict", c.id, verdictWords(verdict));
+    out.defs += define("effect", c.id, effect + " " + interval);
+    out.defs += define("padj", c.id, p);
+    out.defs += define("power", c.id, power);
+    out.defs += define("statement", c.id, escape(verdicts.text(r, "statement")));
+    out.table += c.id + " & " + escape(c.figure) + " & " + verdictCell(verdict) + " & " + effect + " " +
+                 interval + " & " + hypothesis(c) + " & " + p + " & " + std::to_string(seeds) + " & " +
+                 power + " \\\\*\n";
+    out.table += std::string("\\multicolumn{8}{@{}p{\\linewidth}@{}}{\\small\\emph{Paper, section ") + escape(c.section) +
+                 ":} ``" + escapeQuote(c.quote) + "'' \\emph{Tested (" + escape(claims::testName(c.test)) +
+                 "):} " + escape(verdicts.text(r, "statement")) + "}\\\\[2pt]\n";
+  }
+  for (const auto& [verdict, n] : counts) out.defs += define("count", verdict, std::to_string(n));
+  out.defs += define("count", "claims", std::to_string(claims.claims.size()));
+  out.defs += define("claims", "seeds", seedsMin == seedsMax ? std::to_string(seedsMin)
+                                                             : std::to_string(seedsMin) + "--" + std::to_string(seedsMax));
+  out.defs += define("claims", "alpha", number(claims.family.alpha));
+  out.defs += define("claims", "bootstrap", std::to_string(claims.family.bootstrap));
+  out.defs += define("claims", "confidence", number(100 * claims.family.confidence) + "\\%");
+  if (aa != nullptr) {
+    int within = 0;
+    double worst = 0.0;
+    for (std::size_t r = 0; r < aa->rows.size(); ++r) {
+      const bool ok = aa->text(r, "within_bound") == "true";
+      within += ok ? 1 : 0;
+      worst = std::max(worst, aa->number(r, "rejection_rate"));
+      out.aa += aa->text(r, "claim") + " & " + escape(aa->text(r, "agent")) + " & " + escape(aa->text(r, "test")) +
+                " & " + aa->text(r, "n_per_half") + " & " + number(aa->number(r, "rejection_rate")) + " [" +
+                number(aa->number(r, "cp_low")) + ", " + number(aa->number(r, "cp_high")) + "] & " +
+                number(aa->number(r, "bound")) + " & " + (ok ? "yes" : "\\textbf{no}") + " \\\\\n";
+    }
+    out.defs += define("aa", "claims", std::to_string(aa->rows.size()));
+    out.defs += define("aa", "within", std::to_string(within));
+    out.defs += define("aa", "worst", number(worst));
+    if (!aa->rows.empty()) {
+      out.defs += define("aa", "repeats", aa->text(0, "repeats"));
+      out.defs += define("aa", "alpha", number(aa->number(0, "alpha")));
+    }
+  }
+  return out;
+}
+
+}  // namespace twofacets::tex

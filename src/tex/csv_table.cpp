@@ -1,0 +1,59 @@
+#include "tex/csv_table.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "study/csv.hpp"
+
+namespace twofacets::tex {
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+CsvTable readCsvTable(const std::string& path) {
+  auto records = study::parseCsv(readText(path), path);
+  if (records.empty()) throw InputError(path + ":1: empty file, expected a header");
+  CsvTable t;
+  t.path = path;
+  t.header = std::move(records.front());
+  for (std::size_t i = 1; i < records.size(); ++i) {
+    if (records[i].size() == 1 && records[i][0].empty()) continue;  // a trailing blank line
+    if (records[i].size() != t.header.size())
+      throw InputError(path + ":" + std::to_string(i + 1) + ": " + std::to_string(records[i].size()) +
+                       " fields, the header has " + std::to_string(t.header.size()));
+    t.rows.push_back(std::move(records[i]));
+  }
+  return t;
+}
+
+std::size_t CsvTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return i;
+  throw InputError(path + ":1: no column '" + name + "'");
+}
+
+const std::string& CsvTable::text(std::size_t row, const std::string& name) const {
+  return rows.at(row).at(column(name));
+}
+
+double CsvTable::number(std::size_t row, const std::string& name) const {
+  const std::string& s = text(row, name);
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE)
+    throw InputError(where(row) + ": column '" + name + "': '" + s + "' is not a number");
+  return v;
+}
+
+std::string CsvTable::where(std::size_t row) const { return path + ":" + std::to_string(row + 2); }
+
+}  // namespace twofacets::tex

@@ -1,0 +1,28 @@
+#pragma once
+// A results CSV (claims.csv, aa.csv, calibration.csv, the studies' tables) read by column name,
+// so that the report does not depend on the order of columns, and every missing column or
+// malformed number is a one-line InputError naming the file and line.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace twofacets::tex {
+
+struct CsvTable {
+  std::string path;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;  // each as long as the header
+
+  std::size_t column(const std::string& name) const;  // throws InputError if absent
+  const std::string& text(std::size_t row, const std::string& name) const;
+  double number(std::size_t row, const std::string& name) const;  // "nan", "inf" accepted
+  std::string where(std::size_t row) const;  // "path:line" of a data row (header is line 1)
+};
+
+// Reads the file; a missing file, an empty one or a row of another width is an InputError.
+CsvTable readCsvTable(const std::string& path);
+
+// The whole file as text; InputError naming `path` if it cannot be read.
+std::string readText(const std::string& path);
+
+}  // namespace twofacets::tex

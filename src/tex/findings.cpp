@@ -1,0 +1,124 @@
+#include "tex/findings.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "config/toml_file.hpp"
+#include "core/error.hpp"
+#include "tex/csv_table.hpp"
+#include "tex/latex.hpp"
+
+namespace twofacets::tex {
+
+namespace {
+
+struct Finding {
+  std::string key, scenario, agent, column, where;
+  int first = 0, last = 0;
+  double scale = 1.0;
+  int digits = 3;
+};
+
+std::string stringField(const toml::value& t, const std::string& key, const std::string& file) {
+  if (!t.as_table().count(key) || !t.at(key).is_string())
+    throw InputError(tomlWhere(t, file) + ": finding needs a string '" + key + "'");
+  return t.at(key).as_string().str;
+}
+
+std::vector<Finding> readFindings(const std::string& file) {
+  const toml::value root = parseTomlFile(file, file + ": cannot open findings file");
+  std::vector<Finding> out;
+  for (const auto& [key, value] : root.as_table())
+    if (key != "finding") throw InputError(tomlWhere(value, file) + ": unknown key '" + key + "'");
+  if (!root.as_table().count("finding") || !root.at("finding").is_array())
+    throw InputError(file + ": no [[finding]] entries");
+  for (const auto& t : root.at("finding").as_array()) {
+    Finding f;
+    f.where = tomlWhere(t, file);
+    for (const auto& [key, value] : t.as_table()) {
+      static const char* known[] = {"key", "scenario", "agent", "column", "epochs", "scale", "digits", "what"};
+      if (std::none_of(std::begin(known), std::end(known), [&](const char* k) { return key == k; }))
+        throw InputError(tomlWhere(value, file) + ": unknown key '" + key + "'");
+    }
+    f.key = stringField(t, "key", file);
+    f.scenario = stringField(t, "scenario", file);
+    f.agent = stringField(t, "agent", file);
+    f.column = stringField(t, "column", file);
+    stringField(t, "what", file);  // required: says what the number means
+    const auto& w = t.as_table().count("epochs") ? t.at("epochs") : t;
+    if (!w.is_array() || w.as_array().size() != 2 || !w.as_array()[0].is_integer() || !w.as_array()[1].is_integer())
+      throw InputError(tomlWhere(w, file) + ": 'epochs' must be [first, last]");
+    f.first = static_cast<int>(w.as_array()[0].as_integer());
+    f.last = static_cast<int>(w.as_array()[1].as_integer());
+    if (f.first < 1 || f.last < f.first) throw InputError(tomlWhere(w, file) + ": 'epochs' must be 1 <= first <= last");
+    if (t.as_table().count("scale")) {
+      const auto& s = t.at("scale");
+      f.scale = s.is_integer() ? static_cast<double>(s.as_integer()) : s.is_floating() ? s.as_floating() : 0.0;
+      if (!(f.scale > 0)) throw InputError(tomlWhere(s, file) + ": 'scale' must be a positive number");
+    }
+    if (t.as_table().count("digits")) {
+      const auto& d = t.at("digits");
+      if (!d.is_integer() || d.as_integer() < 1 || d.as_integer() > 10)
+        throw InputError(tomlWhere(d, file) + ": 'digits' must be a whole number 1-10");
+      f.digits = static_cast<int>(d.as_integer());
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string findingsTex(const std::string& findingsFile, const std::string& resultsDir) {
+  std::map<std::string, CsvTable> tables;  // each epochs.csv read once
+  std::string out = header("Numbers quoted by the audit findings", findingsFile + " and " + resultsDir);
+  for (const auto& f : readFindings(findingsFile)) {
+    const std::string path = resultsDir + "/" + f.scenario + "/" + f.agent + "/epochs.csv";
+    auto it = tables.find(path);
+    if (it == tables.end()) it = tables.emplace(path, readCsvTable(path)).first;
+    const CsvTable& t = it->second;
+    const bool capped = f.column == "capped";  // 1 for an epoch that hit the cap
+    const std::size_t col = t.column(capped ? "reached_goal" : f.column);
+    const std::size_t epochCol = t.column("epoch");
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      const double epoch = std::stod(t.rows[r][epochCol]);
+      if (epoch < f.first || epoch > f.last) continue;
+      const double v = t.number(r, t.header[col]);
+      sum += capped ? 1.0 - v : v;
+      ++n;
+    }
+    if (n == 0) throw InputError(f.where + ": no rows of " + path + " in epochs " + std::to_string(f.first) + "-" +
+                                 std::to_string(f.last));
+    out += define("finding", f.key, number(f.scale * sum / static_cast<double>(n), f.digits));
+    out += define("finding", f.key + "-epochs",
+                  f.first == f.last ? std::to_string(f.first) : std::to_string(f.first) + "--" + std::to_string(f.last));
+  }
+  return out;
+}
+
+std::string calibrationTex(const std::string& calibrationCsv) {
+  const CsvTable t = readCsvTable(calibrationCsv);
+  std::string out = header("Detector false-positive rates", calibrationCsv);
+  std::map<std::string, std::pair<double, double>> range;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const std::string variant = t.text(r, "variant");
+    const std::string key = variant + "-" + number(t.number(r, "alpha"));
+    const double rate = t.number(r, "rate");
+    out += define("cal", key, number(rate));
+    out += define("cal", key + "-ci", std::string("[") + number(t.number(r, "ci_low")) + ", " + number(t.number(r, "ci_high")) + "]");
+    auto [pos, fresh] = range.emplace(variant, std::make_pair(rate, rate));
+    if (!fresh) pos->second = {std::min(pos->second.first, rate), std::max(pos->second.second, rate)};
+  }
+  if (t.rows.empty()) throw InputError(calibrationCsv + ": no rows");
+  for (const auto& [variant, mm] : range) {
+    out += define("cal", variant + "-min", number(mm.first));
+    out += define("cal", variant + "-max", number(mm.second));
+  }
+  out += define("cal", "trials", t.text(0, "trials"));
+  out += define("cal", "window", t.text(0, "window"));
+  return out;
+}
+
+}  // namespace twofacets::tex

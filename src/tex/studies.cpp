@@ -1,0 +1,57 @@
+#include "tex/studies.hpp"
+
+#include "core/error.hpp"
+#include "tex/latex.hpp"
+
+namespace twofacets::tex {
+
+int verdictCode(const std::string& verdict, const std::string& where) {
+  if (verdict == "reproduced") return 1;
+  if (verdict == "inconclusive") return 0;
+  if (verdict == "not_reproduced") return -1;
+  throw InputError(where + ": verdict '" + verdict + "': expected reproduced, not_reproduced or inconclusive");
+}
+
+SensitivityTex sensitivityTex(const CsvTable& readings, const CsvTable& table) {
+  SensitivityTex out;
+  std::string columns;
+  for (std::size_t r = 0; r < readings.rows.size(); ++r) {
+    const std::string id = readings.text(r, "reading");
+    table.column(id);  // the matrix must hold every reading
+    const std::string counts = readings.text(r, "reproduced") + " & " + readings.text(r, "not_reproduced") + " & " +
+                               readings.text(r, "inconclusive");
+    out.table += std::string("\\texttt{") + escape(id) + "} & " + escape(readings.text(r, "ambiguity")) + " & " +
+                 escape(readings.text(r, "label")) + " & {\\footnotesize\\texttt{" + escape(readings.text(r, "settings")) +
+                 "}} & " + counts + " \\\\\n";
+    out.defs += define("sens", id + "-reproduced", readings.text(r, "reproduced"));
+    out.defs += define("sens", id + "-label", escape(readings.text(r, "label")));
+    out.defs += define("sens", id + "-settings", std::string("\\texttt{") + escape(readings.text(r, "settings")) + "}");
+    columns += std::string(",") + escape(id);
+  }
+  out.defs += define("sens", "readings", std::to_string(readings.rows.size()));
+  out.defs += define("sens", "claims", std::to_string(table.rows.size()));
+  // gnuplot draws matrix row 0 at the bottom; the claims are written last to first so that C1
+  // comes out on top, as in the claims table.
+  out.heatmap = std::string("claim") + columns + "\n";
+  for (std::size_t k = table.rows.size(); k-- > 0;) {
+    std::string line = table.text(k, "claim");
+    for (std::size_t r = 0; r < readings.rows.size(); ++r)
+      line.append(",").append(std::to_string(verdictCode(table.text(k, readings.text(r, "reading")), table.where(k))));
+    out.heatmap += line + "\n";
+  }
+  return out;
+}
+
+std::string robustnessTex(const CsvTable& shares) {
+  std::string out;
+  if (shares.rows.empty()) throw InputError(shares.path + ": no rows");
+  for (std::size_t r = 0; r < shares.rows.size(); ++r) {
+    const std::string claim = shares.text(r, "claim");
+    out += define("rob", claim, number(shares.number(r, "share"), 2) + " [" + number(shares.number(r, "ci_low"), 2) +
+                                    ", " + number(shares.number(r, "ci_high"), 2) + "]");
+  }
+  out += define("rob", "triples", shares.text(0, "triples"));
+  return out;
+}
+
+}  // namespace twofacets::tex

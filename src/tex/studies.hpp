@@ -1,0 +1,27 @@
+#pragma once
+// The sensitivity and robustness studies of issue 4 (twofacets sensitivity / robustness) as
+// report text: the readings table with their counts, a numeric verdict matrix for the heat
+// map, and the shares of generated maze triples in which each claim is reproduced.
+#include <string>
+
+#include "tex/csv_table.hpp"
+
+namespace twofacets::tex {
+
+struct SensitivityTex {
+  std::string defs;     // number of readings, the default's and the best combination's counts
+  std::string table;    // rows: reading, ambiguity, label, settings, counts
+  std::string heatmap;  // CSV for gnuplot's `matrix rowheaders columnheaders`: 1, 0, -1
+};
+
+// `verdictCode`: reproduced 1, inconclusive 0, not_reproduced -1 (anything else: InputError).
+int verdictCode(const std::string& verdict, const std::string& where);
+
+// readings.csv (reading,ambiguity,label,settings,reproduced,not_reproduced,inconclusive) and
+// table.csv (claim,<reading ids>); every reading of readings.csv must be a column of table.csv.
+SensitivityTex sensitivityTex(const CsvTable& readings, const CsvTable& table);
+
+// shares.csv (claim,triples,reproduced,not_reproduced,inconclusive,share,ci_low,ci_high).
+std::string robustnessTex(const CsvTable& shares);
+
+}  // namespace twofacets::tex

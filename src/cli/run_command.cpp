@@ -51,9 +51,9 @@ Action addRun(CLI::App& app, const std::vector<std::string>& argv) {
                      static_cast<unsigned long long>(total));
         if (done == total) std::fprintf(stderr, "\n");
       };
-    const auto results = runSeeds(scenario, config.agent, config.rootSeed, seeds, threads, progress);
+    const std::string csv = runEpochsCsv(scenario, config.agent, config.rootSeed, seeds, threads, progress);
     writeFileAtomic(o->out + "/manifest.json", manifestJson(config, seeds, threads, argv));
-    writeFileAtomic(o->out + "/epochs.csv", epochsCsv(scenario, config.agent, results));
+    writeFileAtomic(o->out + "/epochs.csv", csv);
     return 0;
   };
 }

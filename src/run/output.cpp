@@ -2,7 +2,11 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <string_view>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,33 +15,80 @@
 #include <openssl/evp.h>
 
 #include "core/error.hpp"
-#include "run/format.hpp"
 #include "twofacets/version_info.hpp"
 
 namespace twofacets {
 
-std::string epochsCsv(const Scenario& scenario, const AgentParams& agent,
-                      const std::vector<SeedResult>& results) {
-  std::string out = kEpochsHeader;
-  out += '\n';
-  const std::string prefix = scenario.params.name + "," + agent.name + ",";
-  for (const auto& r : results) {
-    const std::string seed = std::to_string(r.seed) + ",";
-    for (const auto& e : r.epochs) {
-      out += prefix;
-      out += seed;
-      out += std::to_string(e.epoch) + ",";
-      out += scenario.phases[static_cast<std::size_t>(e.phase)].name + ",";
-      out += std::to_string(e.steps) + ",";
-      out += e.reachedGoal ? "1," : "0,";
-      out += formatDouble(e.estimationError) + ",";
-      out += std::to_string(e.detections) + ",";
-      out += formatDouble(e.temperature) + ",";
-      out += formatDouble(e.learningRate);
-      out += '\n';
-    }
+namespace {
+
+// Appends text to a fixed buffer; a line of epochs.csv is far shorter than kLineMax.
+struct LineBuffer {
+  static constexpr std::size_t kLineMax = 512;
+  char buf[kLineMax];
+  char* p = buf;
+  void text(std::string_view t) {
+    if (t.size() > static_cast<std::size_t>(buf + kLineMax - p)) throw std::length_error("epochs.csv line too long");
+    std::memcpy(p, t.data(), t.size());
+    p += t.size();
+  }
+  // std::to_chars, as std::to_string (integers) and formatDouble (doubles) write them.
+  template <class T>
+  void number(T v) {
+    const auto [end, ec] = std::to_chars(p, buf + kLineMax, v);
+    if (ec != std::errc()) throw std::length_error("epochs.csv line too long");
+    p = end;
+  }
+  void comma() { text(","); }
+};
+
+}  // namespace
+
+std::string epochsCsvLines(const Scenario& scenario, const AgentParams& agent, const SeedResult& r) {
+  std::string out;
+  out.reserve(r.epochs.size() * 80);
+  for (const auto& e : r.epochs) {
+    LineBuffer l;
+    l.text(scenario.params.name), l.comma(), l.text(agent.name), l.comma();
+    l.number(r.seed), l.comma();
+    l.number(e.epoch), l.comma();
+    l.text(scenario.phases[static_cast<std::size_t>(e.phase)].name), l.comma();
+    l.number(e.steps), l.comma();
+    l.text(e.reachedGoal ? "1," : "0,");
+    l.number(e.estimationError), l.comma();
+    l.number(e.detections), l.comma();
+    l.number(e.temperature), l.comma();
+    l.number(e.learningRate);
+    l.text("\n");
+    out.append(l.buf, l.p);
   }
   return out;
+}
+
+namespace {
+std::string joinCsv(const std::vector<std::string>& parts) {
+  std::size_t size = std::char_traits<char>::length(kEpochsHeader) + 1;
+  for (const auto& p : parts) size += p.size();
+  std::string out;
+  out.reserve(size);
+  out += kEpochsHeader;
+  out += '\n';
+  for (const auto& p : parts) out += p;
+  return out;
+}
+}  // namespace
+
+std::string epochsCsv(const Scenario& scenario, const AgentParams& agent,
+                      const std::vector<SeedResult>& results) {
+  std::vector<std::string> parts;
+  parts.reserve(results.size());
+  for (const auto& r : results) parts.push_back(epochsCsvLines(scenario, agent, r));
+  return joinCsv(parts);
+}
+
+std::string runEpochsCsv(const Scenario& scenario, const AgentParams& agent, std::uint64_t rootSeed,
+                         SeedRange seeds, int threads, const ProgressFn& progress) {
+  const SeedFormatFn lines = [&](const SeedResult& r) { return epochsCsvLines(scenario, agent, r); };
+  return joinCsv(runSeedsFormatted(scenario, agent, rootSeed, seeds, threads, lines, progress));
 }
 
 std::string sha256File(const std::string& path) {

@@ -15,6 +15,12 @@ inline constexpr const char* kEpochsHeader =
 
 std::string epochsCsv(const Scenario& scenario, const AgentParams& agent,
                       const std::vector<SeedResult>& results);
+// One seed's lines of epochs.csv (no header): epochsCsv is the header and these in seed order.
+std::string epochsCsvLines(const Scenario& scenario, const AgentParams& agent, const SeedResult& result);
+// runSeeds and epochsCsv in one, each seed's lines formatted by the thread that ran it: the
+// same bytes as epochsCsv(runSeeds(...)), with no serial formatting pass after the seeds.
+std::string runEpochsCsv(const Scenario& scenario, const AgentParams& agent, std::uint64_t rootSeed,
+                         SeedRange seeds, int threads, const ProgressFn& progress = {});
 
 // The manifest: every resolved parameter, seeds, spec file hashes, commit, compiler, version.
 std::string manifestJson(const RunConfig& config, SeedRange seeds, int threads,

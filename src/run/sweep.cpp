@@ -32,18 +32,18 @@ SeedRange parseSeedRange(const std::string& text, const std::string& flag) {
   return r;
 }
 
-std::vector<SeedResult> runSeeds(const Scenario& scenario, const AgentParams& agent,
-                                 std::uint64_t rootSeed, SeedRange seeds, int threads,
-                                 const ProgressFn& progress) {
-  const std::uint64_t n = seeds.count();
-  std::vector<SeedResult> out(n);
+namespace {
+
+// Runs `seedJob(i)` for i in [0, n) on `threads` threads, each index once; the only shared
+// writes are the work counter and the progress count under its lock.
+template <class SeedJob>
+void forEachSeed(std::uint64_t n, int threads, const ProgressFn& progress, const SeedJob& seedJob) {
   std::atomic<std::uint64_t> next{0};
   std::uint64_t done = 0;
   std::mutex progressLock;
   auto worker = [&] {
     for (std::uint64_t i; (i = next.fetch_add(1)) < n;) {
-      const std::uint64_t seed = seeds.first + i;
-      out[i] = {seed, runSeed(scenario, agent, makeStream(rootSeed, scenario.params.name, agent.name, seed))};
+      seedJob(i);
       if (progress) {
         std::lock_guard lock(progressLock);  // counted under the lock: reports arrive in order
         progress(++done, n);
@@ -55,6 +55,29 @@ std::vector<SeedResult> runSeeds(const Scenario& scenario, const AgentParams& ag
   for (std::uint64_t k = 1; k < std::min(count, n); ++k) pool.emplace_back(worker);
   worker();
   for (auto& th : pool) th.join();
+}
+
+SeedResult runOne(const Scenario& scenario, const AgentParams& agent, std::uint64_t rootSeed, std::uint64_t seed) {
+  return {seed, runSeed(scenario, agent, makeStream(rootSeed, scenario.params.name, agent.name, seed))};
+}
+
+}  // namespace
+
+std::vector<SeedResult> runSeeds(const Scenario& scenario, const AgentParams& agent,
+                                 std::uint64_t rootSeed, SeedRange seeds, int threads,
+                                 const ProgressFn& progress) {
+  std::vector<SeedResult> out(seeds.count());
+  forEachSeed(seeds.count(), threads, progress,
+              [&](std::uint64_t i) { out[i] = runOne(scenario, agent, rootSeed, seeds.first + i); });
+  return out;
+}
+
+std::vector<std::string> runSeedsFormatted(const Scenario& scenario, const AgentParams& agent,
+                                           std::uint64_t rootSeed, SeedRange seeds, int threads,
+                                           const SeedFormatFn& format, const ProgressFn& progress) {
+  std::vector<std::string> out(seeds.count());
+  forEachSeed(seeds.count(), threads, progress,
+              [&](std::uint64_t i) { out[i] = format(runOne(scenario, agent, rootSeed, seeds.first + i)); });
   return out;
 }
 

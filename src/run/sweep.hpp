@@ -31,4 +31,13 @@ std::vector<SeedResult> runSeeds(const Scenario& scenario, const AgentParams& ag
                                  std::uint64_t rootSeed, SeedRange seeds, int threads,
                                  const ProgressFn& progress = {});
 
+// The same seeds, each turned into text by `format` in the worker thread that ran it (so that
+// work which grows with the seeds, such as writing their output lines, is spread over the
+// threads too); the texts are returned in seed order. `format` is called from several threads
+// at once and must not touch shared mutable state.
+using SeedFormatFn = std::function<std::string(const SeedResult&)>;
+std::vector<std::string> runSeedsFormatted(const Scenario& scenario, const AgentParams& agent,
+                                           std::uint64_t rootSeed, SeedRange seeds, int threads,
+                                           const SeedFormatFn& format, const ProgressFn& progress = {});
+
 }  // namespace twofacets

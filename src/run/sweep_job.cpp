@@ -152,8 +152,7 @@ SweepSummary runSweep(const Plan& plan, const SweepOptions& o, const SweepProgre
       state.seedsComputed = computedBefore + done;
       report();
     };
-    const auto results = runSeeds(p.scenario, p.config.agent, p.config.rootSeed, job.seeds, o.threads, seedProgress);
-    writeFileAtomic(path, epochsCsv(p.scenario, p.config.agent, results));
+    writeFileAtomic(path, runEpochsCsv(p.scenario, p.config.agent, p.config.rootSeed, job.seeds, o.threads, seedProgress));
     ++state.chunksDone;
     ++summary.computed;
     report();

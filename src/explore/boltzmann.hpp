@@ -39,12 +39,22 @@ int sampleBoltzmann(std::span<const double, kActions> q, double t, Rng& rng);
 //   is never negative, so "u < w" is false for a weight of 0 and subtracting that weight leaves
 //   u unchanged; the skip therefore only matters for the fallback `last`, which is taken when
 //   no action was returned (rounding, or NaN weights).
+// B1's exp for the hot loop: a function that returns exactly std::exp(x) for every x, with less
+// around it. On glibc, exp (exp@@GLIBC_2.29, math/w_exp_template.c) calls __ieee754_exp, the
+// variant its ifunc picks for the CPU, returns that value unchanged and only sets errno on
+// overflow and underflow; __exp_finite@GLIBC_2.15 is that same __ieee754_exp through the same
+// ifunc, so calling it directly gives the same bits without the wrapper's tests, its call and
+// its PLT jump (about 16 of the 50 instructions of an exp). It is taken only if it agrees with
+// std::exp on a set of check values; otherwise (or without glibc) this is std::exp itself.
+using ExpFn = double (*)(double);
+ExpFn expKernel();
+
 struct BoltzmannRow {
   std::array<double, kActions> w;  // boltzmannWeights
   double sum;                      // ((w0 + w1) + w2) + w3
 };
 
-inline BoltzmannRow boltzmannRowFast(const double* q, double t) {
+inline BoltzmannRow boltzmannRowFast(const double* q, double t, ExpFn exp = expKernel()) {
   const double q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
   // Branches, not a branch-free max: at a low temperature they are predictable, and a
   // predicted branch lets the next step start before this step's exps are done.
@@ -60,20 +70,20 @@ inline BoltzmannRow boltzmannRowFast(const double* q, double t) {
       {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
   const auto& o = kOthers[best];
   BoltzmannRow r;
-  r.w[o[0]] = std::exp(x[o[0]]);
-  r.w[o[1]] = std::exp(x[o[1]]);
-  r.w[o[2]] = std::exp(x[o[2]]);
+  r.w[o[0]] = exp(x[o[0]]);
+  r.w[o[1]] = exp(x[o[1]]);
+  r.w[o[2]] = exp(x[o[2]]);
   const double xb = x[best];
-  r.w[best] = xb == 0.0 ? 1.0 : std::exp(xb);
+  r.w[best] = xb == 0.0 ? 1.0 : exp(xb);
   r.sum = ((r.w[0] + r.w[1]) + r.w[2]) + r.w[3];
   return r;
 }
 
 // One weight, exp((q - top) / t), given the row's maximum top: the same value, with exp(0) = 1
 // taken as known.
-inline double boltzmannWeightFast(double q, double top, double t) {
+inline double boltzmannWeightFast(double q, double top, double t, ExpFn exp = expKernel()) {
   const double x = (q - top) / t;
-  return x == 0.0 ? 1.0 : std::exp(x);
+  return x == 0.0 ? 1.0 : exp(x);
 }
 
 // The literal loop of sampleBoltzmann from u = U * sum.
@@ -92,7 +102,7 @@ inline int chooseBoltzmannFromU(const BoltzmannRow& r, double u) {
 }
 
 inline int sampleBoltzmannFast(const double* q, double t, Rng& rng) {
-  const BoltzmannRow r = boltzmannRowFast(q, t);
+  const BoltzmannRow r = boltzmannRowFast(q, t, expKernel());
   return chooseBoltzmannFromU(r, uniform01(rng) * r.sum);
 }
 
@@ -186,7 +196,7 @@ inline bool boltzmannCut(const BoltzmannRow& r, BoltzmannCut& cut) {
 // again. The sum is always formed from the four weights in the same order.
 class BoltzmannMemo {
  public:
-  explicit BoltzmannMemo(int states) : entries_(static_cast<std::size_t>(states)) {}
+  explicit BoltzmannMemo(int states) : entries_(static_cast<std::size_t>(states)), exp_(expKernel()) {}
 
   // The weights of state s's row q at temperature t.
   const BoltzmannRow& row(int s, const double* q, double t) {
@@ -229,7 +239,7 @@ class BoltzmannMemo {
   static bool current(const Entry& e, const double* q, double t) {
     return e.valid && sameBits(e.t, t) && std::memcmp(e.q.data(), q, sizeof e.q) == 0;
   }
-  static void update(Entry& e, const double* q, double t) {
+  void update(Entry& e, const double* q, double t) const {
     double top = q[0];  // the comparisons of boltzmannRowFast
     if (top < q[1]) top = q[1];
     if (top < q[2]) top = q[2];
@@ -238,7 +248,7 @@ class BoltzmannMemo {
       for (std::size_t a = 0; a < kActions; ++a) {  // only the changed values need their weight
         if (!sameBits(e.q[a], q[a])) {
           e.q[a] = q[a];
-          e.row.w[a] = boltzmannWeightFast(q[a], top, t);
+          e.row.w[a] = boltzmannWeightFast(q[a], top, t, exp_);
         }
       }
       e.row.sum = ((e.row.w[0] + e.row.w[1]) + e.row.w[2]) + e.row.w[3];
@@ -247,11 +257,12 @@ class BoltzmannMemo {
       e.top = top;
       e.t = t;
       e.valid = true;
-      e.row = boltzmannRowFast(q, t);
+      e.row = boltzmannRowFast(q, t, exp_);
     }
     e.cutState = CutState::NotYet;
   }
   std::vector<Entry> entries_;
+  ExpFn exp_;
 };
 
 }  // namespace twofacets

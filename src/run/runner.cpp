@@ -78,6 +78,7 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
   const Rewards rewards = sp.rewards;
   double* const qv = q.q.data();
   BoltzmannMemo memo(kUseRecency ? 0 : states);  // B1 without the bonus: rows recur unchanged
+  const ExpFn exp = expKernel();                  // B1's exp: std::exp's bits
 
   double t = sched.t0;
   double rate = agent.rate.initial;
@@ -104,7 +105,7 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
       if constexpr (kUseRecency) {
         std::array<double, kActions> qp;
         recency->template addBonus<kScope>(s, row, weight, qp.data());  // X1
-        const BoltzmannRow w = boltzmannRowFast(qp.data(), t);
+        const BoltzmannRow w = boltzmannRowFast(qp.data(), t, exp);
         a = chooseBoltzmannFromU(w, uniform * w.sum);                    // B1
         recency->template chooseCurrent<kScope>(s, a);                   // X2
       } else {

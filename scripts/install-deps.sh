@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian packages twofacets needs, only those missing; safe to run repeatedly.
-# Usage: scripts/install-deps.sh [build|report]
-#   build  (default) compiler, CMake and the C++ libraries; enough for the tests
-#   report build plus gnuplot, pdflatex and pdftotext for the generated report
+# Usage: scripts/install-deps.sh [build|report]        install what the profile needs
+#        scripts/install-deps.sh --list [build|report] print the profile's packages, one a line
+#   build  (default) compiler, CMake and the C++ libraries; enough for the tests but the report's
+#   report build plus gnuplot (cairolatex terminal), pdflatex with the packages report.tex
+#          loads, and pdftotext/pdftoppm for the report's tests
 set -euo pipefail
+list=0
+if [ "${1:-}" = "--list" ]; then list=1; shift; fi
 profile=${1:-build}
 pkgs=(build-essential cmake pkg-config git
       libeigen3-dev libboost-dev libarmadillo-dev
@@ -11,10 +15,13 @@ pkgs=(build-essential cmake pkg-config git
       libcli11-dev libtoml11-dev nlohmann-json3-dev libpcg-cpp-dev libssl-dev)
 case $profile in
   build) ;;
+  # texlive-latex-extra: longtable's companions (booktabs is in -recommended); lmodern and
+  # texlive-fonts-recommended: the scalable fonts pdflatex embeds.
   report) pkgs+=(gnuplot-nox texlive-latex-base texlive-latex-recommended
-                 texlive-latex-extra texlive-fonts-recommended poppler-utils) ;;
+                 texlive-latex-extra texlive-fonts-recommended lmodern poppler-utils) ;;
   *) echo "install-deps.sh: unknown profile '$profile' (build|report)" >&2; exit 2 ;;
 esac
+if [ $list -eq 1 ]; then printf '%s\n' "${pkgs[@]}"; exit 0; fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# Builds the report with Makefile.paper at a small seed count, into a temporary folder, and
+# checks the PDF: it exists; it has every section report.tex declares; every figure is in it
+# (each figure environment's caption is in the text, and pdflatex read every drawn panel);
+# every claim of the claims CSV appears in the claims table with the verdict the CSV gives.
+# The checker is then run against a copy of the CSV with one verdict changed, and must fail:
+# a check that cannot fail proves nothing.
+# Usage: report_test.sh SOURCE_DIR BUILD_DIR [KEEP_DIR]
+set -euo pipefail
+src=$1 build=$2
+tmp=${3:-$(mktemp -d)}
+mkdir -p "$tmp"
+[ -n "${3:-}" ] || trap 'rm -rf "$tmp"' EXIT
+fail() { echo "report_test: FAIL: $*" >&2; exit 1; }
+
+make -s -C "$src" -f Makefile.paper report NO_BUILD=1 BUILD="$build" JOBS=2 \
+  SEEDS=0-29 RESULTS="$tmp/results" REPORT_DIR="$tmp/report" STUDY_SEEDS=test ROB_TRIPLES=2 \
+  CURVE_REPLICATES=100 POWER_REPLICATES=100 AA_REPEATS=50 CAL_TRIALS=2000 > "$tmp/make.log" 2>&1 \
+  || { tail -30 "$tmp/make.log" >&2; fail "make -f Makefile.paper report failed"; }
+
+pdf=$tmp/report/report.pdf
+[ -s "$pdf" ] || fail "no $pdf"
+pages=$(pdfinfo "$pdf" | awk '/^Pages:/ {print $2}')
+[ "${pages:-0}" -ge 5 ] || fail "$pdf has ${pages:-0} pages"
+pdftotext -layout "$pdf" "$tmp/report.txt"
+# pdftotext breaks lines and hyphenates; the section and caption checks use one long line.
+tr '\n' ' ' < "$tmp/report.txt" | tr -s ' ' > "$tmp/flat.txt"
+
+# Sections: every \section{...} of report.tex, with its number.
+n=0
+while IFS= read -r title; do
+  n=$((n + 1))
+  grep -qF "$n $title" "$tmp/flat.txt" || fail "section '$n $title' not in the PDF"
+done < <(sed -n 's/^\\section{\([^}]*\)}.*/\1/p' "$src/report/report.tex")
+[ $n -ge 8 ] || fail "only $n sections found in report.tex"
+
+# Figures: one caption "Figure k:" per figure environment (report.tex's and the generated
+# ones), and every gnuplot picture they input was read by pdflatex.
+figs=$(( $(grep -c '\\begin{figure}' "$src/report/report.tex") + $(grep -c '\\begin{figure}' "$tmp/report/gen/figures.tex") ))
+plan=$(grep -c '^\[\[figure\]\]' "$src/reproduce/figures.toml")
+[ "$(grep -c '\\begin{figure}' "$tmp/report/gen/figures.tex")" -eq "$plan" ] || fail "figures.tex has not one figure per plan entry"
+for k in $(seq 1 "$figs"); do
+  grep -qE "Figure $k: " "$tmp/flat.txt" || fail "no caption 'Figure $k:' ($figs figures expected)"
+done
+grep -qE "Figure $((figs + 1)): " "$tmp/flat.txt" && fail "more than $figs figure captions"
+pictures=$( (grep -o '\\input{[^}]*}' "$tmp/report/gen/figures.tex"; grep -o '\\input{\(mazes\|plot-[a-z]*\)}' "$src/report/report.tex") \
+            | sed 's/\\input{\(.*\)}/\1/')
+for p in $pictures; do
+  [ -s "$tmp/report/gen/fig/$p.pdf" ] || fail "picture $p.pdf was not drawn"
+  grep -q "fig/$p.pdf" "$tmp/report/report.log" || fail "pdflatex did not include $p.pdf"
+done
+
+# Claims: each id of the CSV at the start of a line of the claims table, followed by its
+# figure and its verdict in words.
+check_claims() {  # CSV -> 0 iff every claim's row in the PDF shows the CSV's verdict
+  local csv=$1 ok=0 id verdict words
+  while IFS=, read -r id verdict; do
+    words=${verdict//_/ }
+    grep -qE "^ *$id +[0-9a-z]+ +$words( |$)" "$tmp/report.txt" || { echo "claim $id: no row with verdict '$words'" >&2; ok=1; }
+  done < <(python3 - "$csv" <<'PY'
+import csv, sys
+for row in csv.DictReader(open(sys.argv[1], newline='')):
+    print(row['claim'] + ',' + row['verdict'])
+PY
+)
+  return $ok
+}
+claims=$tmp/results/claims.csv
+[ "$(python3 -c 'import csv,sys; print(sum(1 for _ in csv.DictReader(open(sys.argv[1]))))' "$claims")" -ge 20 ] \
+  || fail "claims.csv has fewer than 20 claims"
+check_claims "$claims" || fail "the PDF's claims table does not match $claims"
+
+# The same check must reject a CSV whose first verdict is another one.
+python3 - "$claims" "$tmp/wrong.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1], newline='')))
+other = {'reproduced': 'not_reproduced', 'not_reproduced': 'inconclusive', 'inconclusive': 'reproduced'}
+rows[0]['verdict'] = other[rows[0]['verdict']]
+with open(sys.argv[2], 'w', newline='') as f:
+    w = csv.DictWriter(f, fieldnames=rows[0].keys())
+    w.writeheader(); w.writerows(rows)
+PY
+if check_claims "$tmp/wrong.csv" 2>/dev/null; then fail "the claims check accepted a wrong verdict"; fi
+echo "report_test: ok ($pages pages, $n sections, $figs figures, $(wc -w <<< "$pictures") pictures)"

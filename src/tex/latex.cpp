@@ -29,6 +29,7 @@ std::string escape(std::string_view text) {
       case '|': out += "\\textbar{}"; break;
       case '"': out += "\\textquotedbl{}"; break;
       case '\n': case '\r': case '\t': out += ' '; break;
+      case '-': out += i + 1 < text.size() && text[i + 1] == '-' ? "-{}" : "-"; break;  // no en dash
       default: out += c;
     }
   }
@@ -68,47 +69,43 @@ bool safeMath(std::string_view math) {
 
 }  // namespace
 
-std::string escapeQuote(std::string_view text) {
+namespace {
+
+// Text cut at pairs of `delim`: the parts outside go through escape(), each span inside (the
+// delimiters excluded) through `inside`; an unpaired delimiter is escaped as text.
+template <class Inside>
+std::string escapeAround(std::string_view text, char delim, Inside inside) {
   std::string out;
   std::size_t i = 0;
   while (i < text.size()) {
-    const std::size_t open = text.find('$', i);
-    const std::size_t close = open == std::string_view::npos ? open : text.find('$', open + 1);
+    const std::size_t open = text.find(delim, i);
+    const std::size_t close = open == std::string_view::npos ? open : text.find(delim, open + 1);
     if (close == std::string_view::npos) {
       out += escape(text.substr(i));
       break;
     }
     out += escape(text.substr(i, open - i));
-    const std::string_view math = text.substr(open + 1, close - open - 1);
-    if (safeMath(math)) {
-      out += '$';
-      out += math;
-      out += '$';
-    } else {
-      out += escape(text.substr(open, close - open + 1));
-    }
+    out += inside(text.substr(open + 1, close - open - 1), text.substr(open, close - open + 1));
     i = close + 1;
   }
   return out;
 }
 
+}  // namespace
+
+std::string escapeQuote(std::string_view text) {
+  return escapeAround(text, '$', [](std::string_view math, std::string_view whole) {
+    return safeMath(math) ? std::string(whole) : escape(whole);
+  });
+}
+
 std::string escapeMarkdown(std::string_view text) {
-  std::string out;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const std::size_t open = text.find('`', i);
-    const std::size_t close = open == std::string_view::npos ? open : text.find('`', open + 1);
-    if (close == std::string_view::npos) {
-      out += escape(text.substr(i));
-      break;
-    }
-    out += escape(text.substr(i, open - i));
-    out += "\\texttt{";
-    out += escape(text.substr(open + 1, close - open - 1));
-    out += '}';
-    i = close + 1;
-  }
-  return out;
+  return escapeAround(text, '`', [](std::string_view code, std::string_view) {
+    std::string s = "\\texttt{";
+    s += escape(code);
+    s += '}';
+    return s;
+  });
 }
 
 std::string number(double value, int digits) {

@@ -16,6 +16,10 @@ set cbrange [-1.5:1.5]
 unset colorbox
 set key outside top center horizontal samplen 1 width 2
 set style fill solid 1.0 noborder
+# White lines between the cells, so a row or a column can be followed by eye.
+stats data matrix rowheaders columnheaders using 3 nooutput
+do for [i=0:STATS_size_x] { set arrow from i - 0.5, graph 0 to i - 0.5, graph 1 nohead lc rgb '#ffffff' lw 1.2 front }
+do for [j=0:STATS_size_y] { set arrow from graph 0, first j - 0.5 to graph 1, first j - 0.5 nohead lc rgb '#ffffff' lw 1.2 front }
 plot data matrix rowheaders columnheaders using 1:2:3 with image pixels notitle, \
      NaN with boxes fc rgb '#5aa469' title 'reproduced', \
      NaN with boxes fc rgb '#d8d8d8' title 'inconclusive', \

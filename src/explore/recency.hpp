@@ -5,8 +5,9 @@
 //
 // R is kept as a decayed part d plus a whole count n of steps since the last decay or choice:
 // R = d + n. The literal table (RecencyTable) updates every pair each step; Recency keeps the
-// same numbers lazily, touching only the row it reads and replaying missed epoch ends with the
-// same floating-point operations, so the two agree exactly.
+// per-step counts implicitly (a clock and a stamp per pair) and touches only the row it reads,
+// and at each epoch end folds every pair with the same floating-point operations as the table,
+// so the two agree exactly (spec/algorithms.md X3).
 #include <array>
 #include <cstdint>
 #include <span>
@@ -29,9 +30,9 @@ class Recency {
  public:
   Recency(int states, RecencyScope scope, double decay);
   // R(s, a) for every action of s.
-  std::array<double, kActions> row(int s);
-  double value(int s, int a);
-  // X2: after choosing a in s.
+  std::array<double, kActions> row(int s) const;
+  double value(int s, int a) const;
+// X2: after choosing a in s.
   void choose(int s, int a);
   // X3: at the end of an epoch (also a capped one).
   void endEpoch();
@@ -40,40 +41,38 @@ class Recency {
   // table was built with). X1: qp[a] = q[a] + weight * R(s, a) for every action, with R(s, a)
   // exactly value(s, a).
   template <RecencyScope kScope>
-  void addBonus(int s, const double* q, double weight, double* qp) {
-    if (rowEpoch_[static_cast<std::size_t>(s)] != epoch_) [[unlikely]]
-      refresh(s);
+  void addBonus(int s, const double* q, double weight, double* qp) const {
     const auto base = static_cast<std::size_t>(s * kActions);
-    for (std::size_t a = 0; a < kActions; ++a) {
-      const std::int64_t n = kScope == RecencyScope::Global ? clock_ - stamp_[base + a] : stamp_[base + a];
-      qp[a] = q[a] + weight * (d_[base + a] + static_cast<double>(n));
-    }
+    for (std::size_t a = 0; a < kActions; ++a)
+      qp[a] = q[a] + weight * (d_[base + a] + count<kScope>(base + a));
   }
-  // X2, after addBonus(s, ...) in the same step (the row is current).
+  // X2, after addBonus(s, ...) in the same step.
   template <RecencyScope kScope>
   void chooseCurrent(int s, int a) {
     const auto base = static_cast<std::size_t>(s * kActions);
     if constexpr (kScope == RecencyScope::Global) {
-      ++clock_;
+      clock_ += 1.0;
       stamp_[base + static_cast<std::size_t>(a)] = clock_;
     } else {
-      for (std::size_t b = 0; b < kActions; ++b) ++stamp_[base + b];
-      stamp_[base + static_cast<std::size_t>(a)] = 0;
+      for (std::size_t b = 0; b < kActions; ++b) stamp_[base + b] += 1.0;
+      stamp_[base + static_cast<std::size_t>(a)] = 0.0;
     }
     d_[base + static_cast<std::size_t>(a)] = 0.0;
   }
 
  private:
-  void refresh(int s);
+  // n of one pair, as a double. Every count, clock and stamp is a whole number below 2^53, so
+  // it is exact, and clock - stamp is exactly the integer difference the literal table's
+  // count holds, converted to double.
+  template <RecencyScope kScope>
+  double count(std::size_t p) const {
+    return kScope == RecencyScope::Global ? clock_ - stamp_[p] : stamp_[p];
+  }
   RecencyScope scope_;
   double decay_;
-  std::vector<double> d_;                 // per pair: decayed part as of its stamp
-  std::vector<std::int64_t> stamp_;       // Global: clock when counting restarted; State: count n
-  std::vector<std::int32_t> rowEpoch_;    // per state: epoch its row is current for
-  std::vector<std::int64_t> epochLength_; // Global: steps in each finished epoch
-  std::vector<double> epochLengthD_;      // the same as doubles (exact: whole numbers < 2^53)
-  std::int64_t clock_ = 0;                // Global: steps so far in the current epoch
-  std::int32_t epoch_ = 0;
+  std::vector<double> d_;      // per pair: the decayed part
+  std::vector<double> stamp_;  // Global: clock at the pair's last choice this epoch (else 0); State: n
+  double clock_ = 0;           // Global: steps so far in the current epoch
 };
 
 // The literal reading: a full table of (d, n), every pair touched every step.

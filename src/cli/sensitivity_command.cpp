@@ -13,7 +13,6 @@
 #include "cli/study_flags.hpp"
 #include "config/spec.hpp"
 #include "core/error.hpp"
-#include "run/output.hpp"
 #include "study/sensitivity.hpp"
 
 namespace twofacets::cli {
@@ -47,12 +46,7 @@ study::StudyContext studyContext(const StudyFlags& f, const std::vector<std::str
   if (f.powerReplicates < 1) throw InputError("--power-replicates: must be >= 1");
   ctx.powerReplicates = f.powerReplicates;
   ctx.argv = argv;
-  ctx.studyFile = f.plan;
   if (!std::filesystem::is_regular_file(f.plan)) throw InputError("--plan " + f.plan + ": cannot open file");
-  ctx.studySha256 = sha256File(f.plan);
-  std::error_code ec;
-  std::filesystem::create_directories(f.out, ec);
-  if (ec || !std::filesystem::is_directory(f.out)) throw InputError("--out " + f.out + ": cannot create the folder");
   return ctx;
 }
 

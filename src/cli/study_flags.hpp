@@ -15,8 +15,8 @@ struct StudyFlags {
   std::size_t powerReplicates = 2000;
 };
 void addStudyFlags(CLI::App* cmd, StudyFlags& f, const char* planHelp);
-// Spec folder, figures plan, threads, root seed, the study file's hash; creates --out. The
-// seeds are left to the command (their defaults differ).
+// Spec folder, figures plan, threads, root seed, power replicates; --out is created by the
+// study once its plans have loaded. The seeds are left to the command (their defaults differ).
 study::StudyContext studyContext(const StudyFlags& f, const std::vector<std::string>& argv);
 study::StudyReporter studyReporter();
 

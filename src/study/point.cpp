@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "run/output.hpp"
 #include "study/csv.hpp"
+#include "study/manifest.hpp"
 #include "twofacets/version_info.hpp"
 
 namespace twofacets::study {
@@ -63,7 +64,6 @@ ordered_json inputsJson(const StudyContext& ctx, const PointSpec& point, const s
   j["root_seed"] = ctx.rootSeed;
   j["power_replicates"] = ctx.powerReplicates;
   j["plan"] = {{"file", ctx.plan.file}, {"sha256", sha256File(ctx.plan.file)}};
-  j["study"] = {{"file", ctx.studyFile}, {"sha256", ctx.studySha256}};
   j["claims"] = {{"file", point.claims.path}, {"sha256", point.claims.sha256}};
   ordered_json extra = ordered_json::object();
   for (const auto& [k, v] : point.extraInputs) extra[k] = v;
@@ -117,6 +117,29 @@ void createFolder(const std::string& folder) {
 
 }  // namespace
 
+ordered_json manifestHead(const StudyContext& ctx) {
+  ordered_json m;
+  m["tool"] = "twofacets";
+  m["version"] = build::kVersion;
+  m["git_commit"] = build::kGitCommit;
+  m["command"] = ctx.argv;
+  m["threads"] = ctx.threads;
+  return m;
+}
+
+ordered_json studyManifest(const StudyContext& ctx, const std::string& study, const std::string& planFile,
+                           const std::string& planSha256, const claims::ClaimsFile& claims) {
+  ordered_json m = manifestHead(ctx);
+  m["study"] = study;
+  m["plan"] = {{"file", planFile}, {"sha256", planSha256}};
+  m["figures"] = {{"file", ctx.plan.file}, {"sha256", sha256File(ctx.plan.file)}};
+  m["claims"] = {{"file", claims.path}, {"sha256", claims.sha256}};
+  m["seeds"] = {{"first", ctx.seeds.first}, {"last", ctx.seeds.last}, {"count", ctx.seeds.count()}};
+  m["root_seed"] = ctx.rootSeed;
+  m["power_replicates"] = ctx.powerReplicates;
+  return m;
+}
+
 VerdictCounts countVerdicts(const std::vector<ClaimRow>& rows) {
   VerdictCounts c;
   for (const auto& r : rows) {
@@ -137,6 +160,7 @@ claims::EpochTable epochTableOf(const std::string& path, const std::string& scen
   t.path = path;
   t.scenario = scenario;
   t.agent = agent;
+  t.sha256 = "in memory (no epochs.csv was written)";
   t.epochs = results.empty() ? 0 : static_cast<int>(results.front().epochs.size());
   for (const auto& r : results) {
     if (static_cast<int>(r.epochs.size()) != t.epochs) throw InputError(path + ": seeds with different epoch counts");
@@ -186,12 +210,7 @@ PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const 
   writeFileAtomic(claims::sidecarPath(csvPath), claims::claimsJson(ev));
   writeFileAtomic(csvPath, claims::claimsCsv(ev));
 
-  ordered_json m;
-  m["tool"] = "twofacets";
-  m["version"] = build::kVersion;
-  m["git_commit"] = build::kGitCommit;
-  m["command"] = ctx.argv;
-  m["threads"] = ctx.threads;
+  ordered_json m = manifestHead(ctx);
   m["point"] = point.name;
   m["note"] = "per-seed results were kept in memory only (no epochs.csv); inputs are compared on resume";
   m["inputs"] = inputs;

@@ -26,13 +26,12 @@ struct StudyContext {
   std::uint64_t rootSeed = 0;       // spec/run.toml, for the claims' bootstrap and power streams
   std::size_t powerReplicates = 2000;
   std::vector<std::string> argv;    // recorded in manifests, not compared
-  std::string studyFile;            // reproduce/sensitivity.toml or robustness.toml
-  std::string studySha256;
 };
 
 // One point: where it is written, its overrides, the claims (possibly with substituted
 // constants) and anything else its result depends on, as (key, value) text recorded in the
-// manifest's "inputs" and compared on resume.
+// manifest's "inputs" and compared on resume. The study file itself is not an input (a
+// comment edited in it recomputes nothing): what a point takes from it is in sets and extra.
 struct PointSpec {
   std::string folder;
   std::string name;

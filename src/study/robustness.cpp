@@ -2,8 +2,6 @@
 
 #include <filesystem>
 
-#include <nlohmann/json.hpp>
-
 #include "claims/verdict.hpp"
 #include "config/spec.hpp"
 #include "core/error.hpp"
@@ -11,7 +9,7 @@
 #include "run/format.hpp"
 #include "run/output.hpp"
 #include "stats/clopper_pearson.hpp"
-#include "twofacets/version_info.hpp"
+#include "study/manifest.hpp"
 
 namespace twofacets::study {
 namespace {
@@ -188,13 +186,9 @@ RobustnessResult runRobustness(const StudyContext& ctx, const RobustnessPlan& pl
   }
   result.shares = claimShares(result.triples, 0.95);
 
-  nlohmann::ordered_json m;
-  m["tool"] = "twofacets";
-  m["version"] = build::kVersion;
-  m["git_commit"] = build::kGitCommit;
-  m["command"] = ctx.argv;
-  m["study"] = "robustness to the lost Figure 1 (issue 4 item 7, A16)";
-  m["plan"] = {{"file", plan.file}, {"sha256", plan.sha256}};
+  nlohmann::ordered_json m =
+      studyManifest(ctx, "robustness to the lost Figure 1 (issue 4 item 7, A16)", plan.file, plan.sha256, claims);
+  m["seeds"]["per"] = "triple";
   m["generator"] = {{"file", generator.file},
                     {"sha256", generator.sha256},
                     {"frame", generator.framePath},
@@ -202,12 +196,7 @@ RobustnessResult runRobustness(const StudyContext& ctx, const RobustnessPlan& pl
                     {"stream", "makeStream(generator_seed, \"maze-generate\", \"triple\", k)"},
                     {"block_probability", generator.params.blockProbability},
                     {"reopen_probability", generator.params.reopenProbability}};
-  m["figures"] = {{"file", ctx.plan.file}, {"sha256", sha256File(ctx.plan.file)}};
-  m["claims"] = {{"file", claims.path}, {"sha256", claims.sha256}};
   m["triples"] = triples;
-  m["seeds_per_triple"] = {{"first", ctx.seeds.first}, {"last", ctx.seeds.last}, {"count", ctx.seeds.count()}};
-  m["root_seed"] = ctx.rootSeed;
-  m["power_replicates"] = ctx.powerReplicates;
   m["shares"] = "share of generated triples whose verdict is reproduced; 95% Clopper-Pearson interval; the paper's "
                 "own triple is OUT/paper and the last row of triples.csv, not counted in shares.csv";
   writeFileAtomic(out + "/triples.csv", triplesCsv(result));

@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <numeric>
 
-#include <nlohmann/json.hpp>
-
 #include "run/output.hpp"
 #include "study/csv.hpp"
-#include "twofacets/version_info.hpp"
+#include "study/manifest.hpp"
 
 namespace twofacets::study {
 namespace {
@@ -40,18 +38,8 @@ std::string combinedAmbiguities(const SensitivityPlan& plan, std::vector<std::si
 
 std::string manifestJson(const StudyContext& ctx, const SensitivityPlan& plan, const claims::ClaimsFile& claims,
                          const SensitivityResult& r) {
-  nlohmann::ordered_json j;
-  j["tool"] = "twofacets";
-  j["version"] = build::kVersion;
-  j["git_commit"] = build::kGitCommit;
-  j["command"] = ctx.argv;
-  j["study"] = "sensitivity to the ambiguity register (issue 4 item 6)";
-  j["plan"] = {{"file", plan.file}, {"sha256", plan.sha256}};
-  j["figures"] = {{"file", ctx.plan.file}, {"sha256", sha256File(ctx.plan.file)}};
-  j["claims"] = {{"file", claims.path}, {"sha256", claims.sha256}};
-  j["seeds"] = {{"first", ctx.seeds.first}, {"last", ctx.seeds.last}, {"count", ctx.seeds.count()}};
-  j["root_seed"] = ctx.rootSeed;
-  j["power_replicates"] = ctx.powerReplicates;
+  nlohmann::ordered_json j =
+      studyManifest(ctx, "sensitivity to the ambiguity register (issue 4 item 6)", plan.file, plan.sha256, claims);
   j["post_hoc"] = kPostHocNote;
   j["search"] = "spec/algorithms.md Y1: greedy forward selection over the readings that alone reproduce more claims "
                 "than the defaults, by count then file order, at most one reading per switch key";

@@ -48,6 +48,7 @@ int sampleBoltzmann(std::span<const double, kActions> q, double t, Rng& rng);
 // std::exp on a set of check values; otherwise (or without glibc) this is std::exp itself.
 using ExpFn = double (*)(double);
 ExpFn expKernel();
+inline double libmExp(double x) { return std::exp(x); }
 
 struct BoltzmannRow {
   std::array<double, kActions> w;  // boltzmannWeights
@@ -196,7 +197,11 @@ inline bool boltzmannCut(const BoltzmannRow& r, BoltzmannCut& cut) {
 // again. The sum is always formed from the four weights in the same order.
 class BoltzmannMemo {
  public:
-  explicit BoltzmannMemo(int states) : entries_(static_cast<std::size_t>(states)), exp_(expKernel()) {}
+  // `exp`: expKernel() where rows are often recomputed (DAE: T decays again after every
+  // detection); libmExp where they rarely are (plain Q at its floor), because a call through
+  // a pointer made that loop 2-8 instructions a step longer (GCC lays it out differently).
+  explicit BoltzmannMemo(int states, ExpFn exp = expKernel())
+      : entries_(static_cast<std::size_t>(states)), exp_(exp) {}
 
   // The weights of state s's row q at temperature t.
   const BoltzmannRow& row(int s, const double* q, double t) {

@@ -77,8 +77,9 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
   const double gamma = agent.gamma;
   const Rewards rewards = sp.rewards;
   double* const qv = q.q.data();
-  BoltzmannMemo memo(kUseRecency ? 0 : states);  // B1 without the bonus: rows recur unchanged
-  const ExpFn exp = expKernel();                  // B1's exp: std::exp's bits
+  const ExpFn exp = expKernel();  // B1's exp: std::exp's bits
+  // B1 without the bonus: rows recur unchanged.
+  BoltzmannMemo memo(kUseRecency ? 0 : states, kUseDetector ? exp : libmExp);
 
   double t = sched.t0;
   double rate = agent.rate.initial;

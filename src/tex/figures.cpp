@@ -115,7 +115,7 @@ Files figureFiles(const Plan& plan, const std::map<std::string, std::string>& le
       files["fig/" + name + ".gp"] = gp;
       mk += std::string("TF_PANEL_PAIRS.") + name + " :=" + pairs + "\n";
       const bool two = f.metrics.size() > 1;
-      tex += std::string("\\begin{minipage}[t]{") + (two ? "0.49" : "0.62") + "\\linewidth}\\centering\n\\input{" +
+      tex += std::string("\\begin{minipage}[t]{") + (two ? "0.49" : "0.62") + "\\linewidth}\\centering\\footnotesize\n\\input{" +
              name + "}\n";
       if (two && i < f.panels.size() && !f.panels[i].empty()) tex += std::string("\\par\\small ") + escape(f.panels[i]) + "\n";
       tex += std::string("\\end{minipage}") + std::string(two && i + 1 < f.metrics.size() ? "\\hfill\n" : "\n");
@@ -143,7 +143,8 @@ Files figureFiles(const Plan& plan, const std::map<std::string, std::string>& le
   mk += "\n";
   files["fig/mazes.gp"] = mgp;
   files["plan.mk"] = mk;
-  files["figures.tex"] = tex + define("maze", "uses", caption);
+  files["figures.tex"] = tex;
+  files["figures-defs.tex"] = header("The mazes' uses", plan.file) + define("maze", "uses", caption);
   return files;
 }
 

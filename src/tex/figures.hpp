@@ -3,6 +3,7 @@
 // so the figure list, agents, legend order, panels and captions are written once:
 //   plan.mk          the (scenario, agent) pairs and the panels, for Makefile.paper's rules;
 //   figures.tex      one LaTeX figure per plan figure, its panels side by side;
+//   figures-defs.tex what the mazes figure's caption says of each maze;
 //   fig/<panel>.gp   the variables report/curves.gp draws one panel from;
 //   fig/maze-<M>.dat and fig/mazes.gp  the mazes the plan's scenarios use, for report/mazes.gp.
 #include <map>

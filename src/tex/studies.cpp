@@ -5,6 +5,18 @@
 
 namespace twofacets::tex {
 
+namespace {
+// A settings list ("a=1;b=2") may break after each ';' in a narrow table column.
+std::string breakable(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    out += c;
+    if (c == ';') out += "\\allowbreak{}";
+  }
+  return out;
+}
+}  // namespace
+
 int verdictCode(const std::string& verdict, const std::string& where) {
   if (verdict == "reproduced") return 1;
   if (verdict == "inconclusive") return 0;
@@ -21,7 +33,7 @@ SensitivityTex sensitivityTex(const CsvTable& readings, const CsvTable& table) {
     const std::string counts = readings.text(r, "reproduced") + " & " + readings.text(r, "not_reproduced") + " & " +
                                readings.text(r, "inconclusive");
     out.table += std::string("\\texttt{") + escape(id) + "} & " + escape(readings.text(r, "ambiguity")) + " & " +
-                 escape(readings.text(r, "label")) + " & {\\footnotesize\\texttt{" + escape(readings.text(r, "settings")) +
+                 escape(readings.text(r, "label")) + " & {\\footnotesize\\texttt{" + breakable(escape(readings.text(r, "settings"))) +
                  "}} & " + counts + " \\\\\n";
     out.defs += define("sens", id + "-reproduced", readings.text(r, "reproduced"));
     out.defs += define("sens", id + "-label", escape(readings.text(r, "label")));

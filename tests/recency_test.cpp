@@ -1,5 +1,6 @@
 // X1-X3 (src/explore/recency.hpp): the recency values of RBE. Hand-worked sequences, and the
-// lazy Recency against the literal RecencyTable (exact equality, not nearness).
+// fast Recency (eager epoch-end fold, X3) against the literal RecencyTable (exact equality,
+// not nearness).
 #include "explore/recency.hpp"
 
 #include <gtest/gtest.h>
@@ -20,48 +21,48 @@ struct Step {
 constexpr Step kEnd{-1, -1};
 
 // Applies one step to both implementations.
-void apply(Recency& lazy, RecencyTable& table, Step st) {
+void apply(Recency& fast, RecencyTable& table, Step st) {
   if (st.state < 0) {
-    lazy.endEpoch();
+    fast.endEpoch();
     table.endEpoch();
   } else {
-    lazy.choose(st.state, st.action);
+    fast.choose(st.state, st.action);
     table.choose(st.state, st.action);
   }
 }
 
 // Every value of both, compared exactly.
-void expectSame(Recency& lazy, const RecencyTable& table, int states, const char* when) {
+void expectSame(Recency& fast, const RecencyTable& table, int states, const char* when) {
   for (int s = 0; s < states; ++s)
     for (int a = 0; a < kActions; ++a)
-      ASSERT_EQ(lazy.value(s, a), table.value(s, a)) << when << ": R(" << s << "," << a << ")";
+      ASSERT_EQ(fast.value(s, a), table.value(s, a)) << when << ": R(" << s << "," << a << ")";
 }
 
 // The hand-written sequence: (0,N) (0,S) (1,E), epoch end, (0,N), epoch end, (1,N).
 const std::vector<Step> kSequence{{0, 0}, {0, 1}, {1, 3}, kEnd, {0, 0}, kEnd, {1, 0}};
 
 TEST(Recency, X1_StartsAtZero) {
-  Recency lazy(3, RecencyScope::Global, kDecay);
+  Recency fast(3, RecencyScope::Global, kDecay);
   RecencyTable table(3, RecencyScope::Global, kDecay);
   for (int s = 0; s < 3; ++s)
     for (int a = 0; a < kActions; ++a) {
-      EXPECT_EQ(lazy.value(s, a), 0.0);
+      EXPECT_EQ(fast.value(s, a), 0.0);
       EXPECT_EQ(table.value(s, a), 0.0);
     }
 }
 
 TEST(Recency, X2_ChosenPairIsZeroAfterChoose) {
   for (auto scope : {RecencyScope::Global, RecencyScope::State}) {
-    Recency lazy(2, scope, kDecay);
+    Recency fast(2, scope, kDecay);
     RecencyTable table(2, scope, kDecay);
-    for (int i = 0; i < 5; ++i) apply(lazy, table, {0, 2});
-    apply(lazy, table, {0, 1});
-    apply(lazy, table, kEnd);
-    apply(lazy, table, {1, 1});
-    apply(lazy, table, {0, 3});
-    EXPECT_GT(lazy.value(0, 2), 0.0);
-    apply(lazy, table, {0, 2});
-    EXPECT_EQ(lazy.value(0, 2), 0.0);
+    for (int i = 0; i < 5; ++i) apply(fast, table, {0, 2});
+    apply(fast, table, {0, 1});
+    apply(fast, table, kEnd);
+    apply(fast, table, {1, 1});
+    apply(fast, table, {0, 3});
+    EXPECT_GT(fast.value(0, 2), 0.0);
+    apply(fast, table, {0, 2});
+    EXPECT_EQ(fast.value(0, 2), 0.0);
     EXPECT_EQ(table.value(0, 2), 0.0);
     EXPECT_EQ(table.count(0, 2), 0);
     EXPECT_EQ(table.decayed(0, 2), 0.0);
@@ -69,98 +70,98 @@ TEST(Recency, X2_ChosenPairIsZeroAfterChoose) {
 }
 
 TEST(Recency, X2_X3_GlobalHandWorked) {
-  Recency lazy(2, RecencyScope::Global, kDecay);
+  Recency fast(2, RecencyScope::Global, kDecay);
   RecencyTable table(2, RecencyScope::Global, kDecay);
   // Global: every other pair of the table grows by 1 per step.
-  apply(lazy, table, {0, 0});
-  apply(lazy, table, {0, 1});
-  apply(lazy, table, {1, 3});
+  apply(fast, table, {0, 0});
+  apply(fast, table, {0, 1});
+  apply(fast, table, {1, 3});
   // R(0,0) = 2, R(0,1) = 1, R(1,3) = 0, the other five pairs 3.
   const std::array<double, kActions> row0{2, 1, 3, 3}, row1{3, 3, 3, 0};
-  EXPECT_EQ(lazy.row(0), row0);
-  EXPECT_EQ(lazy.row(1), row1);
+  EXPECT_EQ(fast.row(0), row0);
+  EXPECT_EQ(fast.row(1), row1);
   EXPECT_EQ(table.count(0, 2), 3);
-  apply(lazy, table, kEnd);
+  apply(fast, table, kEnd);
   // X3: everything times 0.8.
-  EXPECT_EQ(lazy.value(0, 0), 0.8 * 2);
-  EXPECT_EQ(lazy.value(0, 0), 1.6);
-  EXPECT_EQ(lazy.value(0, 1), 0.8);
-  EXPECT_EQ(lazy.value(1, 3), 0.0);
-  EXPECT_EQ(lazy.value(0, 2), 0.8 * 3);
-  EXPECT_EQ(lazy.value(1, 0), 0.8 * 3);
-  EXPECT_DOUBLE_EQ(lazy.value(1, 0), 2.4);
+  EXPECT_EQ(fast.value(0, 0), 0.8 * 2);
+  EXPECT_EQ(fast.value(0, 0), 1.6);
+  EXPECT_EQ(fast.value(0, 1), 0.8);
+  EXPECT_EQ(fast.value(1, 3), 0.0);
+  EXPECT_EQ(fast.value(0, 2), 0.8 * 3);
+  EXPECT_EQ(fast.value(1, 0), 0.8 * 3);
+  EXPECT_DOUBLE_EQ(fast.value(1, 0), 2.4);
   EXPECT_EQ(table.count(1, 0), 0);
   EXPECT_EQ(table.decayed(1, 0), 0.8 * 3);
-  apply(lazy, table, {0, 0});
-  EXPECT_EQ(lazy.value(0, 0), 0.0);
-  EXPECT_EQ(lazy.value(0, 1), 0.8 + 1);
-  EXPECT_EQ(lazy.value(1, 3), 1.0);
-  EXPECT_EQ(lazy.value(1, 1), 0.8 * 3 + 1);
-  apply(lazy, table, kEnd);
-  EXPECT_EQ(lazy.value(0, 0), 0.0);
-  EXPECT_EQ(lazy.value(0, 1), 0.8 * (0.8 + 1));
-  EXPECT_DOUBLE_EQ(lazy.value(0, 1), 1.44);
-  EXPECT_EQ(lazy.value(1, 3), 0.8);
-  EXPECT_EQ(lazy.value(0, 3), 0.8 * (0.8 * 3 + 1));
-  EXPECT_DOUBLE_EQ(lazy.value(0, 3), 2.72);
-  apply(lazy, table, {1, 0});
-  EXPECT_EQ(lazy.value(1, 0), 0.0);
-  EXPECT_EQ(lazy.value(1, 3), 0.8 + 1);
-  EXPECT_EQ(lazy.value(0, 2), 0.8 * (0.8 * 3 + 1) + 1);
-  expectSame(lazy, table, 2, "end of the sequence");
+  apply(fast, table, {0, 0});
+  EXPECT_EQ(fast.value(0, 0), 0.0);
+  EXPECT_EQ(fast.value(0, 1), 0.8 + 1);
+  EXPECT_EQ(fast.value(1, 3), 1.0);
+  EXPECT_EQ(fast.value(1, 1), 0.8 * 3 + 1);
+  apply(fast, table, kEnd);
+  EXPECT_EQ(fast.value(0, 0), 0.0);
+  EXPECT_EQ(fast.value(0, 1), 0.8 * (0.8 + 1));
+  EXPECT_DOUBLE_EQ(fast.value(0, 1), 1.44);
+  EXPECT_EQ(fast.value(1, 3), 0.8);
+  EXPECT_EQ(fast.value(0, 3), 0.8 * (0.8 * 3 + 1));
+  EXPECT_DOUBLE_EQ(fast.value(0, 3), 2.72);
+  apply(fast, table, {1, 0});
+  EXPECT_EQ(fast.value(1, 0), 0.0);
+  EXPECT_EQ(fast.value(1, 3), 0.8 + 1);
+  EXPECT_EQ(fast.value(0, 2), 0.8 * (0.8 * 3 + 1) + 1);
+  expectSame(fast, table, 2, "end of the sequence");
 }
 
 TEST(Recency, X2_X3_StateScopeHandWorked) {
-  Recency lazy(2, RecencyScope::State, kDecay);
+  Recency fast(2, RecencyScope::State, kDecay);
   RecencyTable table(2, RecencyScope::State, kDecay);
   // State: only the other actions of the current state grow.
-  apply(lazy, table, {0, 0});
-  apply(lazy, table, {0, 1});
-  apply(lazy, table, {1, 3});
+  apply(fast, table, {0, 0});
+  apply(fast, table, {0, 1});
+  apply(fast, table, {1, 3});
   const std::array<double, kActions> row0{1, 0, 2, 2}, row1{1, 1, 1, 0};
-  EXPECT_EQ(lazy.row(0), row0);
-  EXPECT_EQ(lazy.row(1), row1);
-  apply(lazy, table, kEnd);
+  EXPECT_EQ(fast.row(0), row0);
+  EXPECT_EQ(fast.row(1), row1);
+  apply(fast, table, kEnd);
   const std::array<double, kActions> row0e{0.8, 0, 0.8 * 2, 0.8 * 2}, row1e{0.8, 0.8, 0.8, 0};
-  EXPECT_EQ(lazy.row(0), row0e);
-  EXPECT_EQ(lazy.row(1), row1e);
-  apply(lazy, table, {0, 0});
+  EXPECT_EQ(fast.row(0), row0e);
+  EXPECT_EQ(fast.row(1), row1e);
+  apply(fast, table, {0, 0});
   const std::array<double, kActions> row0s{0, 1, 0.8 * 2 + 1, 0.8 * 2 + 1};
-  EXPECT_EQ(lazy.row(0), row0s);
-  EXPECT_EQ(lazy.row(1), row1e);  // state 1 was not visited: unchanged
-  apply(lazy, table, kEnd);
-  EXPECT_EQ(lazy.value(0, 1), 0.8);
-  EXPECT_EQ(lazy.value(0, 2), 0.8 * (0.8 * 2 + 1));
-  EXPECT_DOUBLE_EQ(lazy.value(0, 2), 2.08);
-  EXPECT_EQ(lazy.value(1, 0), 0.8 * 0.8);
-  EXPECT_DOUBLE_EQ(lazy.value(1, 0), 0.64);
-  apply(lazy, table, {1, 0});
+  EXPECT_EQ(fast.row(0), row0s);
+  EXPECT_EQ(fast.row(1), row1e);  // state 1 was not visited: unchanged
+  apply(fast, table, kEnd);
+  EXPECT_EQ(fast.value(0, 1), 0.8);
+  EXPECT_EQ(fast.value(0, 2), 0.8 * (0.8 * 2 + 1));
+  EXPECT_DOUBLE_EQ(fast.value(0, 2), 2.08);
+  EXPECT_EQ(fast.value(1, 0), 0.8 * 0.8);
+  EXPECT_DOUBLE_EQ(fast.value(1, 0), 0.64);
+  apply(fast, table, {1, 0});
   const std::array<double, kActions> row1f{0, 0.8 * 0.8 + 1, 0.8 * 0.8 + 1, 1};
-  EXPECT_EQ(lazy.row(1), row1f);
-  expectSame(lazy, table, 2, "end of the sequence");
+  EXPECT_EQ(fast.row(1), row1f);
+  expectSame(fast, table, 2, "end of the sequence");
 }
 
 TEST(Recency, X1_X3_LazyEqualsTableOnTheHandSequenceReadingEveryStep) {
   for (auto scope : {RecencyScope::Global, RecencyScope::State}) {
     SCOPED_TRACE(toString(scope));
-    Recency lazy(2, scope, kDecay);
+    Recency fast(2, scope, kDecay);
     RecencyTable table(2, scope, kDecay);
     for (const Step& st : kSequence) {
-      apply(lazy, table, st);
-      expectSame(lazy, table, 2, "after a step");
+      apply(fast, table, st);
+      expectSame(fast, table, 2, "after a step");
     }
   }
 }
 
 TEST(Recency, X1_X3_LazyEqualsTableOnTheHandSequenceReadingOnlyAtTheEnd) {
-  // Reads refresh rows lazily; reading only at the end makes the lazy side replay every
+  // Reads refresh rows lazily; reading only at the end makes the fast side replay every
   // missed epoch end at once.
   for (auto scope : {RecencyScope::Global, RecencyScope::State}) {
     SCOPED_TRACE(toString(scope));
-    Recency lazy(2, scope, kDecay);
+    Recency fast(2, scope, kDecay);
     RecencyTable table(2, scope, kDecay);
-    for (const Step& st : kSequence) apply(lazy, table, st);
-    expectSame(lazy, table, 2, "at the end");
+    for (const Step& st : kSequence) apply(fast, table, st);
+    expectSame(fast, table, 2, "at the end");
   }
 }
 
@@ -170,23 +171,23 @@ TEST(Recency, X1_X3_LazyEqualsTableOnALongRandomSequence) {
   for (auto scope : {RecencyScope::Global, RecencyScope::State}) {
     SCOPED_TRACE(toString(scope));
     const int states = 20;
-    Recency lazy(states, scope, kDecay);
+    Recency fast(states, scope, kDecay);
     RecencyTable table(states, scope, kDecay);
     Rng rng = makeStream(1, "recency", toString(scope), 0);
     for (int i = 0; i < 5000; ++i) {
       if (uniformBelow(rng, 40) == 0) {
-        apply(lazy, table, kEnd);
+        apply(fast, table, kEnd);
         continue;
       }
       // Mostly the first few states, occasionally a far one.
       const auto s = static_cast<int>(uniformBelow(rng, 10) == 0 ? uniformBelow(rng, states) : uniformBelow(rng, 3));
       const auto a = static_cast<int>(uniformBelow(rng, kActions));
-      const auto r = lazy.row(s);
+      const auto r = fast.row(s);
       for (int b = 0; b < kActions; ++b)
         ASSERT_EQ(r[static_cast<std::size_t>(b)], table.value(s, b)) << "step " << i;
-      apply(lazy, table, {s, a});
+      apply(fast, table, {s, a});
     }
-    expectSame(lazy, table, states, "at the end");
+    expectSame(fast, table, states, "at the end");
   }
 }
 
@@ -207,15 +208,15 @@ TEST(Recency, X2_TableCountGrowsByExactlyOnePerStep) {
 }
 
 TEST(Recency, X3_EpochEndWithNoStepsStillDecays) {
-  Recency lazy(1, RecencyScope::Global, kDecay);
+  Recency fast(1, RecencyScope::Global, kDecay);
   RecencyTable table(1, RecencyScope::Global, kDecay);
-  apply(lazy, table, {0, 0});
-  apply(lazy, table, {0, 0});
-  apply(lazy, table, kEnd);
-  apply(lazy, table, kEnd);
-  apply(lazy, table, kEnd);
-  EXPECT_EQ(lazy.value(0, 1), 0.8 * (0.8 * (0.8 * 2)));
-  expectSame(lazy, table, 1, "after three epoch ends");
+  apply(fast, table, {0, 0});
+  apply(fast, table, {0, 0});
+  apply(fast, table, kEnd);
+  apply(fast, table, kEnd);
+  apply(fast, table, kEnd);
+  EXPECT_EQ(fast.value(0, 1), 0.8 * (0.8 * (0.8 * 2)));
+  expectSame(fast, table, 1, "after three epoch ends");
 }
 
 TEST(Recency, A5_ScopeNames) {

@@ -16,14 +16,6 @@ namespace twofacets {
 namespace fs = std::filesystem;
 namespace {
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
-
 struct ChunkFile {
   SeedRange named;
   std::string path;
@@ -119,7 +111,7 @@ PairManifest readPairManifest(const std::string& pairFolder, const PlanPair& pai
   if (!fs::is_regular_file(path))
     throw InputError("merge " + pairName + ": no " + path + " (has the sweep run for this pair?)");
   try {
-    const auto j = nlohmann::json::parse(readFile(path));
+    const auto j = nlohmann::json::parse(readFileText(path));
     if (j.at("scenario").get<std::string>() != pair.scenario || j.at("agent").get<std::string>() != pair.agent)
       throw InputError("merge " + pairName + ": " + path + " is the manifest of another pair");
     const auto epochs = j.at("scenario_parameters").at("epoch.count").get<long long>();
@@ -139,7 +131,7 @@ std::string mergeChunks(const std::string& pairFolder, const PlanPair& pair, See
   out += '\n';
   SeedSequence sequence(pairName, seeds, epochs);
   for (const auto& f : listChunks(folder, pairName)) {
-    const std::string text = readFile(f.path);
+    const std::string text = readFileText(f.path);
     if (text.compare(0, header.size(), header) != 0 || text.size() == header.size() || text[header.size()] != '\n')
       throw InputError("merge " + pairName + ": " + f.path + " does not start with the epochs.csv header");
     std::optional<std::uint64_t> low, high;

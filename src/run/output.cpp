@@ -7,6 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -91,12 +92,22 @@ std::string runEpochsCsv(const Scenario& scenario, const AgentParams& agent, std
   return joinCsv(runSeedsFormatted(scenario, agent, rootSeed, seeds, threads, lines, progress));
 }
 
-std::string sha256File(const std::string& path) {
+std::optional<std::string> readFileIfPresent(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
+  if (!in) return std::nullopt;
   std::ostringstream buf;
   buf << in.rdbuf();
-  const std::string data = buf.str();
+  return buf.str();
+}
+
+std::string readFileText(const std::string& path) {
+  auto text = readFileIfPresent(path);
+  if (!text) throw InputError(path + ": cannot open file");
+  return std::move(*text);
+}
+
+std::string sha256File(const std::string& path) {
+  const std::string data = readFileText(path);
   unsigned char md[EVP_MAX_MD_SIZE];
   unsigned int len = 0;
   EVP_Digest(data.data(), data.size(), md, &len, EVP_sha256(), nullptr);

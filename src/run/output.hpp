@@ -1,6 +1,7 @@
 #pragma once
 // O1-O2 (spec/algorithms.md): what a run writes. Files are written to a temporary name in the
 // same folder and renamed, so a failed run never leaves a half-written file.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,5 +31,10 @@ std::string manifestJson(const RunConfig& config, SeedRange seeds, int threads,
 void writeFileAtomic(const std::string& path, const std::string& content);
 
 std::string sha256File(const std::string& path);
+
+// The whole file as bytes; InputError "<path>: cannot open file" when it cannot be opened.
+std::string readFileText(const std::string& path);
+// The whole file, or nothing when it cannot be opened (an output that may not exist yet).
+std::optional<std::string> readFileIfPresent(const std::string& path);
 
 }  // namespace twofacets

@@ -19,14 +19,6 @@ namespace {
 
 using nlohmann::ordered_json;
 
-std::optional<std::string> readIfPresent(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
-
 // The first key whose value differs between two objects, as "key (a before, b now)".
 std::string firstDifference(const ordered_json& before, const ordered_json& now) {
   for (const auto& [k, v] : now.items())
@@ -61,7 +53,7 @@ struct ResolvedPair {
 void claimFolder(const Plan& plan, const SweepOptions& o, const ResolvedPair& p) {
   const std::string path = p.folder + "/manifest.json";
   const std::string fresh = sweepManifestJson(plan, o, p.config);
-  if (const auto existing = readIfPresent(path)) {
+  if (const auto existing = readFileIfPresent(path)) {
     const std::string conflict = manifestConflict(*existing, fresh);
     if (!conflict.empty())
       throw InputError(path + ": this folder holds a sweep with other settings (" + conflict +
@@ -133,7 +125,7 @@ SweepSummary runSweep(const Plan& plan, const SweepOptions& o, const SweepProgre
     const auto& job = jobs[i];
     const auto& p = resolved[job.pair];
     const std::string path = p.folder + "/chunks/" + chunkFileName(job.seeds);
-    if (const auto text = readIfPresent(path)) {
+    if (const auto text = readFileIfPresent(path)) {
       const ChunkSpec spec{p.config.scenario.name, p.config.agent.name, job.seeds, p.config.scenario.epochs};
       const std::string problem = chunkProblem(*text, spec);
       if (problem.empty()) {

@@ -76,13 +76,8 @@ ordered_json inputsJson(const StudyContext& ctx, const PointSpec& point, const s
   return j;
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+// An absent file reads as empty: the callers treat it as "no point here".
+std::string readText(const std::string& path) { return readFileIfPresent(path).value_or(std::string()); }
 
 // True when FOLDER holds a complete point (manifest written last, outputs' hashes recorded)
 // under the same inputs.

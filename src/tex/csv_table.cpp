@@ -6,20 +6,13 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "run/output.hpp"
 #include "study/csv.hpp"
 
 namespace twofacets::tex {
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 CsvTable readCsvTable(const std::string& path) {
-  auto records = study::parseCsv(readText(path), path);
+  auto records = study::parseCsv(readFileText(path), path);
   if (records.empty()) throw InputError(path + ":1: empty file, expected a header");
   CsvTable t;
   t.path = path;

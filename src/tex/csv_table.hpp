@@ -22,7 +22,4 @@ struct CsvTable {
 // Reads the file; a missing file, an empty one or a row of another width is an InputError.
 CsvTable readCsvTable(const std::string& path);
 
-// The whole file as text; InputError naming `path` if it cannot be read.
-std::string readText(const std::string& path);
-
 }  // namespace twofacets::tex

@@ -36,7 +36,7 @@ ProvenanceTex provenanceTex(const ProvenanceInput& in) {
   for (const auto& path : in.manifests) {
     nlohmann::json j;
     try {
-      j = nlohmann::json::parse(readText(path));
+      j = nlohmann::json::parse(readFileText(path));
     } catch (const nlohmann::json::exception& e) {
       throw InputError(path + ": not JSON (" + std::string(e.what()) + ")");
     }

@@ -13,3 +13,8 @@ add_test(NAME stats_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stats_cli_test.sh $<TARGET_FILE:twofacets>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/spec)
 set_tests_properties(stats_cli_test PROPERTIES LABELS unit TIMEOUT 120)
+
+# src/stats against Armadillo as an independent numerical oracle (armadillo_oracle_test.cpp
+# says why); the only target that links Armadillo.
+twofacets_add_test(stats_oracle_test unit armadillo_oracle_test.cpp)
+target_link_libraries(stats_oracle_test PRIVATE twofacets::armadillo)

@@ -4,15 +4,19 @@
 // errors naming file:line:col.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
+#include <regex>
 #include <set>
 
 #include "claims/claims_file.hpp"
 #include "maze/constraints.hpp"
 #include "maze/optimal.hpp"
+#include "run/format.hpp"
 #include "study/register.hpp"
 #include "study/robustness.hpp"
 #include "study/sensitivity_plan.hpp"
+#include "study/statement_quotes.hpp"
 #include "test_util.hpp"
 
 namespace twofacets::study {
@@ -122,6 +126,7 @@ TEST(RobustnessPlan, TheSubstitutionGivesBackClaimsTomlOnThePapersMazes) {
     EXPECT_EQ(d.claims[i].optimalSteps, c.claims[i].optimalSteps) << c.claims[i].id;
     EXPECT_EQ(d.claims[i].threshold, c.claims[i].threshold) << c.claims[i].id;
     EXPECT_EQ(d.claims[i].minEffect, c.claims[i].minEffect) << c.claims[i].id;
+    EXPECT_EQ(d.claims[i].statement, c.claims[i].statement) << c.claims[i].id;  // claims.csv byte-identical
   }
 }
 
@@ -148,16 +153,166 @@ TEST(RobustnessPlan, TheSubstitutionFollowsAnotherTriplesLengths) {
     }
 }
 
+std::map<std::string, const claims::Claim*> byId(const claims::ClaimsFile& f) {
+  std::map<std::string, const claims::Claim*> out;
+  for (const auto& x : f.claims) out[x.id] = &x;
+  return out;
+}
+
+// A triple's statements quote the constants tested on it (hand-worked for M1 11, M2 17, M3 7).
+TEST(RobustnessPlan, StatementsNameTheTriplesConstants) {
+  const auto c = claimsFile();
+  const auto p = loadRobustnessPlan(kRepro + "/robustness.toml", c, {"M1", "M2", "M3"});
+  std::vector<std::pair<std::string, std::string>> applied;
+  const auto d = deriveClaims(c, p.derivations, {{"M1", 11}, {"M2", 17}, {"M3", 7}}, &applied);
+  auto id = byId(d);
+  EXPECT_EQ(id["C3"]->statement,
+            "In S1 the simple Q-learner with floor 1.5 finds the new 17-step path by epoch 130 on average (adaptation epoch < 130).");
+  EXPECT_EQ(id["C7"]->statement, "In S1, epochs 20-80, DAE is near optimal: mean steps per epoch below 13.2 (1.2 x 11).");
+  EXPECT_EQ(id["C10"]->statement,
+            "In S1, epochs 150-200, RBE is near optimal on M2: mean steps per epoch below 20.4 (1.2 x 17).");
+  EXPECT_EQ(id["C13"]->statement,
+            "In S2, epochs 81-200, floor 2 takes more steps per epoch than floor 0.05, by at least 0.7 steps.");
+  EXPECT_EQ(id["C18"]->statement,
+            "In S2, epochs 20-80, DAE takes fewer steps per epoch than RBE, by at least 0.55 steps.");
+  EXPECT_EQ(id["C23"]->statement,
+            "In S2, epochs 150-200, RB-DAE takes the shortcut: mean steps per epoch below 10.3 (the old 11-step route minus 0.7).");
+  // The bound in hundredths: 2 - 1.7 as a double sum would read 0.30000000000000004.
+  EXPECT_EQ(byId(deriveClaims(c, p.derivations, {{"M1", 2}, {"M2", 17}, {"M3", 17}}))["C23"]->statement,
+            "In S2, epochs 150-200, RB-DAE takes the shortcut: mean steps per epoch below 0.3 (the old 2-step route minus 1.7).");
+  EXPECT_EQ(id["C27"]->statement,
+            "In S2, epochs 150-200, floor 2 does not consistently take the shortcut: mean steps per epoch above 8.4 (1.2 x 7).");
+  EXPECT_EQ(id["C11"]->statement, byId(c)["C11"]->statement);  // quotes no path length
+  bool recorded = false;
+  for (const auto& [k, v] : applied) recorded = recorded || (k == "C7.statement" && v == id["C7"]->statement);
+  EXPECT_TRUE(recorded) << "the rewritten statement is a point input (manifest extra)";
+}
+
+// The numbers of a statement, by a regex of its own (not numbersIn).
+std::vector<std::string> numbers(const std::string& text) {
+  static const std::regex number(R"((^|[^A-Za-z0-9.])([0-9]+(\.[0-9]+)?))");
+  std::vector<std::string> out;
+  for (std::sregex_iterator it(text.begin(), text.end(), number), end; it != end; ++it) out.push_back((*it)[2]);
+  return out;
+}
+
+std::string fieldText(const claims::Claim& x, DerivedField f) {
+  return f == DerivedField::optimalSteps ? std::to_string(x.optimalSteps)
+         : f == DerivedField::threshold  ? formatDouble(x.threshold)
+                                         : formatDouble(x.minEffect);
+}
+
+// What a derived claim tests, as the numbers a statement may name: its derived fields, the
+// derivations' maze lengths and, when its threshold or min_effect is derived, a threshold
+// claim's bound threshold -+ min_effect.
+std::set<std::string> testedNumbers(const claims::Claim& x, const std::vector<Derivation>& ds,
+                                    const std::map<std::string, int>& lengths) {
+  std::set<std::string> out;
+  for (const auto& d : ds) {
+    if (d.claim != x.id) continue;
+    out.insert(std::to_string(lengths.at(d.maze)));
+    out.insert(fieldText(x, d.field));
+    if (x.kind == claims::Kind::threshold && d.field != DerivedField::optimalSteps)
+      out.insert(formatDouble(std::round((x.threshold + stats::directionSign(x.direction) * x.minEffect) * 100) / 100));
+  }
+  return out;
+}
+
+// On every triple of the plan (the first 25) and on our mazes: a derived claim's statement
+// names the same count of numbers as claims.toml's; each one is either a number of claims.toml's
+// statement that is none of our mazes' tested constants (an epoch, a floor) or one tested on
+// this triple; and each tested constant claims.toml's statement names is named. A statement
+// that kept our mazes' "15-step" or "(1.2 x 13)" on another triple fails.
+TEST(RobustnessPlan, NoTriplesStatementNamesAConstantItDidNotTest) {
+  const auto c = claimsFile();
+  const auto p = loadRobustnessPlan(kRepro + "/robustness.toml", c, {"M1", "M2", "M3"});
+  const auto g = loadGeneratorSpec(test::specDir());
+  const auto paper = paperLengths();
+  std::vector<std::map<std::string, int>> triples{paper, {{"M1", 48}, {"M2", 5}, {"M3", 6}}};
+  for (std::uint64_t k = 0; k < 25; ++k) {
+    Rng rng = tripleStream(p.generatorSeed, k);
+    const MazeTriple t = generateTriple(g.frame, g.params, rng);
+    triples.push_back({{"M1", shortestPathLength(t.m1)}, {"M2", shortestPathLength(t.m2)}, {"M3", shortestPathLength(t.m3)}});
+  }
+  auto reference = byId(c);
+  int rewritten = 0;
+  for (const auto& lengths : triples) {
+    const auto d = deriveClaims(c, p.derivations, lengths);
+    for (const auto& x : d.claims) {
+      const claims::Claim& ref = *reference[x.id];
+      const auto ours = testedNumbers(ref, p.derivations, paper), tested = testedNumbers(x, p.derivations, lengths);
+      const auto before = numbers(ref.statement), after = numbers(x.statement);
+      ASSERT_EQ(after.size(), before.size()) << x.id << ": " << x.statement;
+      for (const auto& n : after) {
+        const bool kept = std::count(before.begin(), before.end(), n) > 0 && ours.count(n) == 0;
+        EXPECT_TRUE(kept || tested.count(n) > 0)
+            << x.id << " names " << n << ", which it did not test on M1 " << lengths.at("M1") << ", M2 "
+            << lengths.at("M2") << ", M3 " << lengths.at("M3") << ": " << x.statement;
+      }
+      for (const auto& dv : p.derivations) {
+        if (dv.claim != x.id) continue;
+        const std::string was = fieldText(ref, dv.field), now = fieldText(x, dv.field);
+        if (std::count(before.begin(), before.end(), was) > 0) {
+          EXPECT_GT(std::count(after.begin(), after.end(), now), 0) << x.id << " does not name its " << now << ": "
+                                                                   << x.statement;
+        }
+      }
+      rewritten += x.statement != ref.statement ? 1 : 0;
+    }
+  }
+  EXPECT_GT(rewritten, 100);  // the check is not vacuous: most triples change most statements
+}
+
+// The error of loading a robustness plan with one [[derive]] entry, which must be one line
+// naming the file and a line.
+const std::string kPlanHead = "triples = 100\ngenerator_seed = 1\nseeds = \"0-9\"\n[[derive]]\n";
+std::string robustnessPlanError(const claims::ClaimsFile& c, const std::string& derive) {
+  test::TempDir dir;
+  const std::string path = dir.write("r.toml", kPlanHead + derive);
+  const std::string msg = test::inputErrorOf([&] { loadRobustnessPlan(path, c, {"M1", "M2", "M3"}); });
+  EXPECT_TRUE(test::startsWith(msg, path + ":")) << msg;
+  EXPECT_TRUE(test::oneLine(msg)) << msg;
+  return msg;
+}
+
+TEST(RobustnessPlan, NumbersInSkipsNames) {
+  EXPECT_EQ(numbersIn("In S1, epochs 20-80, floor 1.5: below 15.6 (1.2 x 13). M2's 0.05."),
+            (std::vector<std::string>{"20", "80", "1.5", "15.6", "1.2", "13", "0.05"}));
+}
+
+TEST(RobustnessPlan, BadQuotedTextsAreErrorsAtTheirPlace) {
+  const auto c = claimsFile();
+  auto error = [&](const std::string& derive) { return robustnessPlanError(c, derive); };
+  const std::string c5 = "claim = \"C5\"\nfield = \"optimal_steps\"\nmaze = \"M2\"\npercent = 100\n";
+  // Without `quoted` C5's "15-step" would stay 15 on every triple.
+  EXPECT_NE(error(c5).find("names 15 (its optimal_steps) outside a quoted text"), std::string::npos);
+  EXPECT_NE(error(c5 + "quoted = \"the new {value} step path\"\n").find("is not in the claim's statement"),
+            std::string::npos);
+  EXPECT_NE(error(c5 + "quoted = \"the new {steps}-step {path}\"\n").find("unknown placeholder {path}"),
+            std::string::npos);
+  EXPECT_NE(error(c5 + "quoted = \"the new 15-step path\"\n").find("no placeholder"), std::string::npos);
+  EXPECT_NE(error(c5 + "quoted = \"the new {bound}-step path\"\n").find("{bound} needs the threshold or min_effect"),
+            std::string::npos);
+  EXPECT_NE(error("claim = \"C4\"\nfield = \"min_effect\"\nmaze = \"M1\"\npercent = 10\nquoted = \"at least {bound}\"\n")
+                .find("{bound} needs the threshold or min_effect of a threshold claim"),
+            std::string::npos);
+  EXPECT_NE(error("claim = \"C4\"\nfield = \"min_effect\"\nmaze = \"M1\"\npercent = 7\nquoted = \"at least {value} "
+                  "steps ({steps})\"\n")
+                .find("{steps}"),
+            std::string::npos);
+  EXPECT_NE(error("claim = \"C23\"\nfield = \"threshold\"\nmaze = \"M1\"\npercent = 100\nquoted = \"the old {value}-step "
+                  "route\"\n")
+                .find("names 12.1 (its bound)"),
+            std::string::npos);
+  // The real entry, quoted the same, loads.
+  test::TempDir dir;
+  EXPECT_NO_THROW(loadRobustnessPlan(dir.write("ok.toml", kPlanHead + c5 + "quoted = \"the new {value}-step path\"\n"),
+                                     c, {"M1", "M2", "M3"}));
+}
+
 TEST(RobustnessPlan, BadDerivationsAreErrorsAtTheirPlace) {
   const auto c = claimsFile();
-  const std::string head = "triples = 100\ngenerator_seed = 1\nseeds = \"0-9\"\n[[derive]]\n";
-  auto error = [&](const std::string& derive) {
-    test::TempDir dir;
-    const std::string path = dir.write("r.toml", head + derive);
-    const std::string msg = test::inputErrorOf([&] { loadRobustnessPlan(path, c, {"M1", "M2", "M3"}); });
-    EXPECT_TRUE(test::startsWith(msg, path + ":")) << msg;
-    return msg;
-  };
+  auto error = [&](const std::string& derive) { return robustnessPlanError(c, derive); };
   EXPECT_NE(error("claim = \"C99\"\nfield = \"threshold\"\nmaze = \"M1\"\npercent = 100\n").find("C99"), std::string::npos);
   EXPECT_NE(error("claim = \"C4\"\nfield = \"threshold\"\nmaze = \"M1\"\npercent = 100\n").find("no threshold"),
             std::string::npos);

@@ -114,6 +114,16 @@ cmp -s r1/paper/claims.csv s1/default/claims.csv && ok "paper triple = default r
   fail "paper triple's claims differ from the default reading"
 grep -q '"C7.threshold"' r1/0/manifest.json && ok "the substituted constants are in the manifest" ||
   fail "no substituted constants in r1/0/manifest.json"
+# Each triple's claims.csv states the constants it tested (Y2's quoted texts), read back from its manifest.
+for k in 0 1; do
+  t7=$(grep -o '"C7.threshold": "[^"]*"' "r1/$k/manifest.json" | cut -d'"' -f4)
+  s3=$(grep -o '"C3.optimal_steps": "[^"]*"' "r1/$k/manifest.json" | cut -d'"' -f4)
+  m1=$(awk -F, -v k="$k" '$1 == k {print $2}' r1/triples.csv)
+  grep -Eq "^C7,\"?[^\"]* below $t7 \(1\.2 x $m1\)\.\"?," "r1/$k/claims.csv" &&
+    grep -Eq "^C3,\"?[^\"]* the new $s3-step path " "r1/$k/claims.csv" &&
+    ok "triple $k's statements name its C7 threshold $t7 (1.2 x $m1) and C3 path $s3" ||
+    fail "triple $k's statements do not name the constants tested: $(grep -E '^C(3|7),' "r1/$k/claims.csv" | cut -c1-120)"
+done
 "$BIN" maze generate --count 2 --seed 1 --out gen --spec "$SPEC" 2>/dev/null || fail "maze generate failed"
 diff -r gen r1/mazes >/dev/null && ok "maze generate writes the study's triples (generator_seed 1)" ||
   fail "maze generate differs from the robustness study's mazes"

@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "run/format.hpp"
 #include "run/output.hpp"
+#include "study/statement_quotes.hpp"
 #include "study/toml_fields.hpp"
 
 namespace twofacets::study {
@@ -45,7 +46,7 @@ const claims::Claim* findClaim(const claims::ClaimsFile& file, const std::string
 }
 
 Derivation readDerivation(const TomlTable& t, const claims::ClaimsFile& claims, const std::vector<std::string>& stems) {
-  t.allowOnly({"claim", "field", "maze", "percent"});
+  t.allowOnly({"claim", "field", "maze", "percent", "quoted"});
   Derivation d;
   d.where = tomlWhere(t.value, t.file);
   d.claim = t.text("claim");
@@ -69,6 +70,10 @@ Derivation readDerivation(const TomlTable& t, const claims::ClaimsFile& claims, 
   d.percent = t.integer("percent", 1, 1000);
   if (d.field == DerivedField::optimalSteps && d.percent != 100)
     t.fail(t.get("percent"), "optimal_steps is a path length: percent must be 100");
+  if (t.has("quoted")) {
+    d.quoted = t.text("quoted");
+    d.quotedWhere = tomlWhere(t.get("quoted"), t.file);
+  }
   return d;
 }
 
@@ -94,6 +99,7 @@ RobustnessPlan loadRobustnessPlan(const std::string& path, const claims::ClaimsF
     if (!seen.insert(d.claim + "." + derivedFieldName(d.field)).second)
       throw InputError(d.where + ": " + d.claim + "." + derivedFieldName(d.field) + " is derived twice");
   }
+  locateQuotes(plan.derivations, claims);
   return plan;
 }
 
@@ -114,6 +120,12 @@ claims::ClaimsFile deriveClaims(const claims::ClaimsFile& claims, const std::vec
       else c.minEffect = value;
     }
     if (applied) applied->emplace_back(d.claim + "." + derivedFieldName(d.field), formatDouble(value));
+  }
+  for (auto& c : out.claims) {
+    std::string statement = quotedStatement(c, derivations, lengths);
+    if (statement == c.statement) continue;
+    c.statement = std::move(statement);
+    if (applied) applied->emplace_back(c.id + ".statement", c.statement);
   }
   return out;
 }

@@ -1,21 +1,17 @@
 // twofacets aa: calibration of every claim's test by A-vs-A comparisons (see claims/aa.hpp).
 #include "claims/aa.hpp"
-#include "claims/claims_file.hpp"
 #include "claims/evaluate.hpp"
 #include "claims/parallel.hpp"
 #include "claims/report.hpp"
-#include "claims/root_seed.hpp"
 #include "cli/commands.hpp"
-#include "config/spec.hpp"
+#include "cli/common_flags.hpp"
 #include "core/error.hpp"
 #include "run/output.hpp"
 
 namespace twofacets::cli {
 
 namespace {
-struct AaOptions {
-  std::string results, claims, out, spec;
-  int threads = 0;
+struct AaOptions : ResultsFlags {
   std::size_t repeats = 1000;
 };
 }  // namespace
@@ -24,18 +20,14 @@ Action addAa(CLI::App& app) {
   auto o = std::make_shared<AaOptions>();
   auto* cmd = app.add_subcommand(
       "aa", "A-vs-A calibration: each claim's test on its first agent split into two random halves of seeds");
-  cmd->add_option("--results", o->results, "Results folder holding <scenario>/<agent>/epochs.csv")->required();
-  cmd->add_option("--claims", o->claims, "Claims file (default: spec/claims.toml)");
-  cmd->add_option("--out", o->out, "Output CSV, one row per claim")->required();
-  cmd->add_option("--spec", o->spec, "Spec folder for run.toml's root seed (default: $TWOFACETS_SPEC_DIR or the source tree's spec/)");
+  addResultsFlags(cmd, *o, "Output CSV, one row per claim", true);
   cmd->add_option("--repeats", o->repeats, "Random splits per claim")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Worker threads over claims (0: all cores); results do not depend on it")->capture_default_str();
+  addThreadsFlag(cmd, o->threads, threadsOver("claims"));
   return [o]() -> int {
-    const int threads = resolveThreads(o->threads, "--threads");
-    if (o->repeats < 1) throw InputError("--repeats: must be >= 1");
-    const std::string spec = o->spec.empty() ? defaultSpecDir() : o->spec;
-    const auto file = claims::readClaimsFile(o->claims.empty() ? spec + "/claims.toml" : o->claims);
-    const std::uint64_t root = claims::readRootSeed(spec);
+    const ResultsInputs in = resolveResultsFlags(*o, o->repeats, "--repeats", true);
+    const int threads = in.threads;
+    const auto& file = in.claims;
+    const std::uint64_t root = in.rootSeed;
     claims::TableCache cache(o->results);
     cache.preload(file.claims, threads);
     std::vector<claims::AaRow> rows;

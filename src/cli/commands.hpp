@@ -28,9 +28,6 @@ struct MazeGenerate {
 MazeGenerate addMazeGenerate(CLI::App* maze);
 // The report's generated LaTeX (tex_command.cpp; issue 5).
 Action addTex(CLI::App& app);
-// Shared by claims, aa and curves (defined in claims_command.cpp): --threads 0 means all cores;
-// the folder of an output file is created if missing.
-int resolveThreads(int threads, const std::string& flag);
-void createParentFolder(const std::string& file, const std::string& flag);
+// The flags several commands share are in common_flags.hpp.
 
 }  // namespace twofacets::cli

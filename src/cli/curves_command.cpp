@@ -2,18 +2,15 @@
 #include <filesystem>
 
 #include "claims/curves.hpp"
-#include "claims/root_seed.hpp"
 #include "cli/commands.hpp"
-#include "config/spec.hpp"
+#include "cli/common_flags.hpp"
 #include "core/error.hpp"
 #include "run/output.hpp"
 
 namespace twofacets::cli {
 
 namespace {
-struct CurvesOptions {
-  std::string results, out, spec;
-  int threads = 0;
+struct CurvesOptions : ResultsFlags {
   std::size_t replicates = 2000;
 };
 }  // namespace
@@ -22,16 +19,16 @@ Action addCurves(CLI::App& app) {
   auto o = std::make_shared<CurvesOptions>();
   auto* cmd = app.add_subcommand(
       "curves", "Per-epoch mean, median and IQM of steps and estimation error with 95% bootstrap bands over seeds");
-  cmd->add_option("--results", o->results, "Results folder holding <scenario>/<agent>/epochs.csv")->required();
+  // The bootstrap's replicates stand between --out and --spec in the help, as they always have.
+  addResultsFlag(cmd, o->results);
   cmd->add_option("--out", o->out, "Output folder: <scenario>/<agent>/curves.csv")->required();
   cmd->add_option("--replicates", o->replicates, "Bootstrap replicates")->capture_default_str();
-  cmd->add_option("--spec", o->spec, "Spec folder for run.toml's root seed (default: $TWOFACETS_SPEC_DIR or the source tree's spec/)");
-  cmd->add_option("--threads", o->threads, "Worker threads over epochs (0: all cores); results do not depend on it")->capture_default_str();
+  addSpecFlag(cmd, o->spec, kRootSeedSpecHelp);
+  addThreadsFlag(cmd, o->threads, threadsOver("epochs"));
   return [o]() -> int {
-    const int threads = resolveThreads(o->threads, "--threads");
-    if (o->replicates < 1) throw InputError("--replicates: must be >= 1");
-    const std::string spec = o->spec.empty() ? defaultSpecDir() : o->spec;
-    const std::uint64_t root = claims::readRootSeed(spec);
+    const ResultsInputs in = resolveResultsFlags(*o, o->replicates, "--replicates", false);
+    const int threads = in.threads;
+    const std::uint64_t root = in.rootSeed;
     const auto found = claims::findResults(o->results);
     if (found.empty()) throw InputError("--results " + o->results + ": no <scenario>/<agent>/epochs.csv found");
     claims::CurveOptions options;

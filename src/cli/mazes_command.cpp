@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "cli/commands.hpp"
-#include "config/spec.hpp"
+#include "cli/common_flags.hpp"
 #include "core/error.hpp"
 #include "study/robustness.hpp"
 
@@ -20,10 +20,10 @@ MazeGenerate addMazeGenerate(CLI::App* maze) {
   cmd->add_option("--count", f->count, "Number of triples")->required();
   cmd->add_option("--seed", f->seed, "Generator seed; triple k depends only on it and k")->required();
   cmd->add_option("--out", f->out, "Output folder")->required();
-  cmd->add_option("--spec", f->spec, "Spec folder holding mazes/generator.toml (default: $TWOFACETS_SPEC_DIR or spec/)");
+  addSpecFlag(cmd, f->spec, "Spec folder holding mazes/generator.toml (default: $TWOFACETS_SPEC_DIR or spec/)");
   return {cmd, [f]() -> int {
             if (f->count < 1) throw InputError("--count " + std::to_string(f->count) + ": must be >= 1");
-            const auto g = study::loadGeneratorSpec(f->spec.empty() ? defaultSpecDir() : f->spec);
+            const auto g = study::loadGeneratorSpec(specDir(f->spec));
             for (std::int64_t k = 0; k < f->count; ++k) {
               Rng rng = tripleStream(f->seed, static_cast<std::uint64_t>(k));
               const MazeTriple t = generateTriple(g.frame, g.params, rng);

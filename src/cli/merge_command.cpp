@@ -1,7 +1,7 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
-#include "config/spec.hpp"
+#include "cli/common_flags.hpp"
 #include "run/merge.hpp"
 #include "run/plan.hpp"
 
@@ -20,10 +20,9 @@ Action addMerge(CLI::App& app) {
   cmd->add_option("--plan", o->plan, "The plan the sweep ran, e.g. reproduce/figures.toml")->required();
   cmd->add_option("--out", o->out, "The sweep's output folder")->required();
   cmd->add_option("--seeds", o->seeds, "Seed range A-B, inclusive, or 'test' (default: the plan's seeds)");
-  cmd->add_option("--spec", o->spec, "Spec folder (default: $TWOFACETS_SPEC_DIR or the source tree's spec/)");
+  addSpecFlag(cmd, o->spec);
   return [o]() -> int {
-    const std::string spec = o->spec.empty() ? defaultSpecDir() : o->spec;
-    const Plan plan = loadPlan(o->plan, spec);
+    const Plan plan = loadPlan(o->plan, specDir(o->spec));
     const SeedRange seeds = planSeeds(plan, o->seeds, "--seeds");
     const MergeSummary r = mergePlan(plan, o->out, seeds);
     std::fprintf(stderr, "merge: %zu pairs, seeds %llu-%llu, %llu rows\n", r.pairs,

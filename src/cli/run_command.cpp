@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/common_flags.hpp"
 #include "config/spec.hpp"
 #include "core/error.hpp"
 #include "run/output.hpp"
@@ -30,15 +30,12 @@ Action addRun(CLI::App& app, const std::vector<std::string>& argv) {
   cmd->add_option("--seeds", o->seeds, "Seed range A-B, inclusive")->capture_default_str();
   cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--out", o->out, "Output folder (created if missing)")->capture_default_str();
-  cmd->add_option("--spec", o->spec, "Spec folder (default: $TWOFACETS_SPEC_DIR or the source tree's spec/)");
+  addSpecFlag(cmd, o->spec);
   return [o, argv]() -> int {
-    if (o->threads < 0) throw InputError("--threads " + std::to_string(o->threads) + ": must be >= 0");
+    const int threads = resolveThreads(o->threads, "--threads");
     const SeedRange seeds = parseSeedRange(o->seeds, "--seeds");
-    const std::string spec = o->spec.empty() ? defaultSpecDir() : o->spec;
-    const RunConfig config = resolveRun(spec, o->scenario, o->agent, o->sets);
+    const RunConfig config = resolveRun(specDir(o->spec), o->scenario, o->agent, o->sets);
     const Scenario scenario = buildScenario(config.scenario);
-    int threads = o->threads;
-    if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     std::error_code ec;
     std::filesystem::create_directories(o->out, ec);
     if (ec || !std::filesystem::is_directory(o->out))

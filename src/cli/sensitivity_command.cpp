@@ -10,8 +10,8 @@
 #include "claims/claims_file.hpp"
 #include "claims/root_seed.hpp"
 #include "cli/commands.hpp"
+#include "cli/common_flags.hpp"
 #include "cli/study_flags.hpp"
-#include "config/spec.hpp"
 #include "core/error.hpp"
 #include "study/sensitivity.hpp"
 
@@ -39,11 +39,11 @@ study::StudyReporter studyReporter() {
 
 study::StudyContext studyContext(const StudyFlags& f, const std::vector<std::string>& argv) {
   study::StudyContext ctx;
-  ctx.specDir = f.spec.empty() ? defaultSpecDir() : f.spec;
+  ctx.specDir = specDir(f.spec);
   ctx.plan = loadPlan(f.figures, ctx.specDir);
   ctx.threads = resolveThreads(f.threads, "--threads");
   ctx.rootSeed = claims::readRootSeed(ctx.specDir);
-  if (f.powerReplicates < 1) throw InputError("--power-replicates: must be >= 1");
+  requireAtLeastOne(f.powerReplicates, "--power-replicates");
   ctx.powerReplicates = f.powerReplicates;
   ctx.argv = argv;
   if (!std::filesystem::is_regular_file(f.plan)) throw InputError("--plan " + f.plan + ": cannot open file");
@@ -57,11 +57,9 @@ void addStudyFlags(CLI::App* cmd, StudyFlags& f, const char* planHelp) {
   cmd->add_option("--claims", f.claims, "Claims file, e.g. spec/claims.toml")->required();
   cmd->add_option("--out", f.out, "Output folder")->required();
   cmd->add_option("--seeds", f.seeds, "Seed range A-B, inclusive, or 'test' (the figures plan's test_seeds)");
-  cmd->add_option("--threads", f.threads, "Worker threads (0: all cores); the results do not depend on it")
-      ->capture_default_str();
-  cmd->add_option("--spec", f.spec, "Spec folder (default: $TWOFACETS_SPEC_DIR or the source tree's spec/)");
-  cmd->add_option("--power-replicates", f.powerReplicates, "Simulated experiments per claim for the power estimate")
-      ->capture_default_str();
+  addThreadsFlag(cmd, f.threads);
+  addSpecFlag(cmd, f.spec);
+  addPowerReplicatesFlag(cmd, f.powerReplicates);
 }
 
 Action addSensitivity(CLI::App& app, const std::vector<std::string>& argv) {

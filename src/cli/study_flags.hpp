@@ -1,6 +1,6 @@
 #pragma once
 // The flags and set-up the two study commands (sensitivity, robustness) share; defined in
-// sensitivity_command.cpp.
+// sensitivity_command.cpp from the flags of common_flags.hpp.
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>

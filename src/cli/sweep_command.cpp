@@ -3,10 +3,9 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <thread>
 
 #include "cli/commands.hpp"
-#include "config/spec.hpp"
+#include "cli/common_flags.hpp"
 #include "core/error.hpp"
 #include "run/plan.hpp"
 #include "run/sweep_job.hpp"
@@ -69,21 +68,20 @@ Action addSweep(CLI::App& app, const std::vector<std::string>& argv) {
   cmd->add_option("--seeds", o->seeds, "Seed range A-B, inclusive, or 'test' (default: the plan's seeds)");
   cmd->add_option("--shard", o->shard, "Run only the chunks i, i+N, i+2N, ... of the plan (0 <= i < N)")
       ->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Worker threads (0: all cores); the results do not depend on it")
-      ->capture_default_str();
+  addThreadsFlag(cmd, o->threads);
   cmd->add_option("--set", o->sets, "Override a parameter for every pair, key=value; repeatable");
-  cmd->add_option("--spec", o->spec, "Spec folder (default: $TWOFACETS_SPEC_DIR or the source tree's spec/)");
+  addSpecFlag(cmd, o->spec);
   // For the tests: an interruption at a known point, as a kill would leave it.
   cmd->add_option("--stop-after-chunks", o->stopAfterChunks, "")->group("");
   return [o, argv]() -> int {
-    if (o->threads < 0) throw InputError("--threads " + std::to_string(o->threads) + ": must be >= 0");
+    const int threads = resolveThreads(o->threads, "--threads");
     SweepOptions s;
-    s.specDir = o->spec.empty() ? defaultSpecDir() : o->spec;
+    s.specDir = specDir(o->spec);
     const Plan plan = loadPlan(o->plan, s.specDir);
     s.out = o->out;
     s.seeds = planSeeds(plan, o->seeds, "--seeds");
     s.shard = parseShard(o->shard, "--shard");
-    s.threads = o->threads != 0 ? o->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    s.threads = threads;
     s.sets = o->sets;
     s.argv = argv;
     s.stopAfterChunks = o->stopAfterChunks;

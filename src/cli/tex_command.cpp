@@ -6,7 +6,7 @@
 
 #include "claims/claims_file.hpp"
 #include "cli/commands.hpp"
-#include "config/spec.hpp"
+#include "cli/common_flags.hpp"
 #include "core/error.hpp"
 #include "run/output.hpp"
 #include "run/plan.hpp"
@@ -54,17 +54,17 @@ Action addTex(CLI::App& app) {
   auto* figures = cmd->add_subcommand("figures", "plan.mk, figures.tex and fig/*.gp, fig/maze-*.dat from the figures' plan");
   figures->add_option("--figures", o->figures, "Plan file")->capture_default_str();
   figures->add_option("--legends", o->legends, "Legend labels per agent preset")->capture_default_str();
-  figures->add_option("--spec", o->spec, "Spec folder (default: $TWOFACETS_SPEC_DIR or the source tree's spec/)");
+  addSpecFlag(figures, o->spec);
   outOption(figures);
   auto* claimsCmd = cmd->add_subcommand("claims", "claims.tex, claims-table.tex (and aa-table.tex) from the verdicts");
   claimsCmd->add_option("--verdicts", o->verdicts, "Verdicts CSV written by `twofacets claims`")->required();
-  claimsCmd->add_option("--claims", o->claims, "Claims file (default: spec/claims.toml of --spec)");
+  addClaimsFlag(claimsCmd, o->claims, "Claims file (default: spec/claims.toml of --spec)");
   claimsCmd->add_option("--aa", o->aa, "A-vs-A CSV written by `twofacets aa`");
-  claimsCmd->add_option("--spec", o->spec, "Spec folder");
+  addSpecFlag(claimsCmd, o->spec, "Spec folder");
   outOption(claimsCmd);
   auto* reg = cmd->add_subcommand("register", "register.tex, register-table.tex from the ambiguity register's summary");
   reg->add_option("--register", o->registerFile, "Register (default: ambiguities.md of --spec)");
-  reg->add_option("--spec", o->spec, "Spec folder");
+  addSpecFlag(reg, o->spec, "Spec folder");
   outOption(reg);
   auto* prov = cmd->add_subcommand("provenance", "provenance*.tex from the runs' manifests and package versions");
   prov->add_option("--manifest", o->manifests, "A run's manifest.json (epochs.csv beside it); repeatable")->required();
@@ -75,7 +75,7 @@ Action addTex(CLI::App& app) {
   outOption(prov);
   auto* find = cmd->add_subcommand("findings", "findings.tex: the numbers the audit findings quote");
   find->add_option("--findings", o->findings, "Findings file (report/findings.toml)")->required();
-  find->add_option("--results", o->results, "Results folder holding <scenario>/<agent>/epochs.csv")->required();
+  addResultsFlag(find, o->results);
   find->add_option("--calibration", o->calibration, "Concatenated `twofacets calibrate` CSV")->required();
   outOption(find);
   auto* sens = cmd->add_subcommand("sensitivity", "sensitivity.tex, sensitivity-table.tex, fig/sensitivity.csv");
@@ -86,13 +86,13 @@ Action addTex(CLI::App& app) {
   outOption(rob);
 
   return [=]() -> int {
-    const std::string spec = o->spec.empty() ? defaultSpecDir() : o->spec;
+    const std::string spec = specDir(o->spec);
     tex::Files files;
     if (figures->parsed()) {
       const Plan plan = loadPlan(o->figures, spec);
       files = tex::figureFiles(plan, tex::readLegends(o->legends), o->legends, spec);
     } else if (claimsCmd->parsed()) {
-      const std::string claimsFile = o->claims.empty() ? spec + "/claims.toml" : o->claims;
+      const std::string claimsFile = claimsPath(o->claims, spec);
       const auto claims = claims::readClaimsFile(claimsFile);
       const auto verdicts = tex::readCsvTable(o->verdicts);
       std::optional<tex::CsvTable> aa;

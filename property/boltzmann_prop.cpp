@@ -11,6 +11,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 
 #include "explore/boltzmann.hpp"
+#include "explore/boltzmann_screen.hpp"
 #include "generators.hpp"
 
 namespace twofacets {
@@ -222,6 +223,27 @@ RC_GTEST_PROP(Boltzmann, TheSamplersFrequenciesMatchTheProbabilities, ()) {
   const boost::math::chi_squared dist(cells - 1);
   const double pValue = boost::math::cdf(boost::math::complement(dist, chi2));
   RC_ASSERT(pValue >= 1e-6);
+}
+
+// The screened choice (spec B1) never contradicts the literal one: on any row, temperature and
+// draw it returns the literal action or defers (-1). U is drawn anywhere in [0, 1) and also
+// placed on and next to each cumulative weight, where only the literal rounding can decide.
+RC_GTEST_PROP(Boltzmann, TheScreenedChoiceIsTheLiteralOneOrDefers, ()) {
+  const Row q = *genRow();
+  const double t = *genTemperature();
+  const BoltzmannRow w = boltzmannRowFast(q.data(), t);
+  std::vector<double> us{*genReal(0, 1)};
+  double c = 0;
+  for (std::size_t k = 0; k + 1 < kActions; ++k) {
+    c += w.w[k];
+    const double at = c / w.sum;
+    us.insert(us.end(), {at, std::nextafter(at, 0.0), std::nextafter(at, 1.0)});
+  }
+  for (double u : us) {
+    if (!(u >= 0 && u < 1)) continue;
+    const int screened = screenedBoltzmann(q.data(), t, u);
+    if (screened >= 0) RC_ASSERT(screened == chooseBoltzmannFromU(w, u * w.sum));
+  }
 }
 
 }  // namespace twofacets

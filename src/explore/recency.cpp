@@ -1,5 +1,8 @@
 #include "explore/recency.hpp"
 
+#include <cmath>
+#include <limits>
+
 #include <stdexcept>
 
 namespace twofacets {
@@ -39,21 +42,29 @@ void Recency::choose(int s, int a) {
   else chooseCurrent<RecencyScope::State>(s, a);
 }
 
-// X3 for every pair, as RecencyTable::endEpoch: d = decay (d + n), n = 0. The loops have no
+// X3 for every pair, as RecencyTable::endEpoch: d = decay (d + n), n = 0. One pass with no
 // dependence between pairs, so the compiler may do two pairs per instruction; each pair still
 // gets its own subtraction (exact), addition and multiplication, in that order.
 void Recency::endEpoch() {
   const std::size_t pairs = d_.size();
-  double* const d = d_.data();
-  double* const stamp = stamp_.data();
+  double* __restrict const d = d_.data();
+  double* __restrict const stamp = stamp_.data();
   const double decay = decay_;
   if (scope_ == RecencyScope::Global) {
     const double clock = clock_;
-    for (std::size_t p = 0; p < pairs; ++p) d[p] = decay * (d[p] + (clock - stamp[p]));
+    for (std::size_t p = 0; p < pairs; ++p) {
+      d[p] = decay * (d[p] + (clock - stamp[p]));
+      stamp[p] = 0.0;
+    }
+    // Every n was at most the epoch's length: a bound on |d| with no pass over the table.
+    maxDecayed_ = std::fabs(decay) * (maxDecayed_ + clock);
   } else {
-    for (std::size_t p = 0; p < pairs; ++p) d[p] = decay * (d[p] + stamp[p]);
+    for (std::size_t p = 0; p < pairs; ++p) {
+      d[p] = decay * (d[p] + stamp[p]);
+      stamp[p] = 0.0;
+    }
+    maxDecayed_ = std::numeric_limits<double>::infinity();  // not tracked for this scope
   }
-  for (std::size_t p = 0; p < pairs; ++p) stamp[p] = 0.0;
   clock_ = 0;
 }
 

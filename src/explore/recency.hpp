@@ -46,6 +46,16 @@ class Recency {
     for (std::size_t a = 0; a < kActions; ++a)
       qp[a] = q[a] + weight * (d_[base + a] + count<kScope>(base + a));
   }
+  // The global scope's row of s without the clock: z[a] = q[a] + weight (d - stamp), so that
+  // Q'(s, a) = z[a] + weight clock() in exact arithmetic (explore/screen_cache.hpp).
+  void clockFree(int s, const double* q, double weight, double* z) const {
+    const auto base = static_cast<std::size_t>(s * kActions);
+    for (std::size_t a = 0; a < kActions; ++a) z[a] = q[a] + weight * (d_[base + a] - stamp_[base + a]);
+  }
+  double clock() const { return clock_; }
+  // Global scope: at least the largest |d| of any pair (d changes only at epoch ends, which
+  // update this bound, and at choices, which set it to 0); infinity for the state scope.
+  double maxDecayed() const { return maxDecayed_; }
   // X2, after addBonus(s, ...) in the same step.
   template <RecencyScope kScope>
   void chooseCurrent(int s, int a) {
@@ -73,6 +83,7 @@ class Recency {
   std::vector<double> d_;      // per pair: the decayed part
   std::vector<double> stamp_;  // Global: clock at the pair's last choice this epoch (else 0); State: n
   double clock_ = 0;           // Global: steps so far in the current epoch
+  double maxDecayed_ = 0;
 };
 
 // The literal reading: a full table of (d, n), every pair touched every step.

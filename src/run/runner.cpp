@@ -1,12 +1,15 @@
 #include "run/runner.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 
 #include "core/error.hpp"
 #include "detect/detector.hpp"
 #include "explore/boltzmann.hpp"
+#include "explore/boltzmann_screen.hpp"
+#include "explore/screen_cache.hpp"
 #include "explore/recency.hpp"
 #include "learn/q_table.hpp"
 #include "learn/q_update.hpp"
@@ -53,6 +56,12 @@ namespace {
 enum class RecencyMode { Off, Global, State };
 enum class DetectorMode { Off, Calibrated, AsPrinted };
 
+void clockFreeRow(const Recency& recency, int s, const double* q, double weight, screen::D4& out) {
+  std::array<double, kActions> z;
+  recency.clockFree(s, q, weight, z.data());
+  std::memcpy(&out, z.data(), sizeof out);
+}
+
 template <RecencyMode kRecency, DetectorMode kDetector, bool kTrace>
 std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams& agent, Rng& rng,
                                      const TraceSink* trace) {
@@ -80,6 +89,14 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
   const ExpFn exp = expKernel();  // B1's exp: std::exp's bits
   // B1 without the bonus: rows recur unchanged.
   BoltzmannMemo memo(kUseRecency ? 0 : states, kUseDetector ? exp : libmExp);
+  // B1 with the global bonus: each state's row screened at the end of its visit, for the next.
+  constexpr bool kAhead = kRecency == RecencyMode::Global;
+  ScreenCache ahead(kAhead ? states : 0);
+  double qAbsMax = 0;  // the largest |Q| in the table so far
+  if constexpr (kAhead)
+    for (double v : q.q) qAbsMax = std::max(qAbsMax, std::fabs(v));
+  double bonusBound = 0;  // |w| (max d + 2 cap) for this epoch
+  double scaleOf = 0, scale = 0;  // screenScale(scaleOf), computed when T changes
 
   double t = sched.t0;
   double rate = agent.rate.initial;
@@ -93,6 +110,7 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
     if (sched.reset == TemperatureReset::Episode) t = sched.t0;  // A1
     int s = env.start();
     int steps = 0, detections = 0;
+    if constexpr (kAhead) bonusBound = std::fabs(weight) * (recency->maxDecayed() + 2.0 * sp.cap);
     bool reached = false;
     while (steps < sp.cap) {
       // R2: this step's uniform was drawn during the previous step and the next one is drawn
@@ -103,11 +121,35 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
       const double* row = qv + QTable::pair(s, 0);
       // B1 on Q' = Q + w R (X1), then X2 and B2: Fig. 7 steps 6-7.
       int a;
+      [[maybe_unused]] screen::D4 z;  // kAhead: the row of s, clock-free, if haveZ
+      [[maybe_unused]] bool haveZ = false;
       if constexpr (kUseRecency) {
-        std::array<double, kActions> qp;
-        recency->template addBonus<kScope>(s, row, weight, qp.data());  // X1
-        const BoltzmannRow w = boltzmannRowFast(qp.data(), t, exp);
-        a = chooseBoltzmannFromU(w, uniform * w.sum);                    // B1
+        a = -1;
+        if constexpr (kAhead) {
+          if (const ScreenCache::Row* kept = ahead.find(s, epoch, t)) {
+            z = kept->z;
+            haveZ = true;
+            a = screenChoose(kept->cum, uniform);                        // B1, screened ahead
+          } else if (atFloor(t, sched)) {  // the row will be kept at the end of this visit
+            clockFreeRow(*recency, s, row, weight, z);
+            haveZ = true;
+            if (t != scaleOf) scaleOf = t, scale = screenScale(t);
+            if (screenAheadSafe(qAbsMax, bonusBound, scale)) {  // B1, screened now, clock-free
+              screen::F4 cum;
+              screenRow(z, scale, cum);
+              a = screenChoose(cum, uniform);
+            }
+          }
+        }
+        if (a < 0) [[unlikely]] {
+          std::array<double, kActions> qp;
+          recency->template addBonus<kScope>(s, row, weight, qp.data());  // X1
+          a = screenedBoltzmann(qp.data(), t, uniform);                  // B1, screened now
+          if (a < 0) {
+            const BoltzmannRow w = boltzmannRowFast(qp.data(), t, exp);
+            a = chooseBoltzmannFromU(w, uniform * w.sum);                // B1, literal
+          }
+        }
         recency->template chooseCurrent<kScope>(s, a);                   // X2
       } else {
         a = memo.choose(s, row, t, uniform);  // B1
@@ -135,6 +177,22 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
           if (agent.detector.resetRate) rate = agent.rate.initial;
           if (agent.detector.clear == DetectClear::Pair) detector->clear(QTable::pair(s, a));
           else if (agent.detector.clear == DetectClear::All) detector->clearAll();
+        }
+      }
+      if constexpr (kAhead) {
+        // The row of s is final for this visit (only Q(s, a) and the chosen pair's recency
+        // changed): screen it for the next visit, if that can use it (the same temperature:
+        // only at the floor is the next visit's T known now).
+        qAbsMax = std::max(qAbsMax, std::fabs(qa));
+        if (t != scaleOf) scaleOf = t, scale = screenScale(t);
+        if (atFloor(t, sched) && screenAheadSafe(qAbsMax, bonusBound, scale)) {
+          if (haveZ) setLane(z, a, qa - weight * recency->clock());  // X2 set d = 0, stamp = clock
+          else clockFreeRow(*recency, s, qv + QTable::pair(s, 0), weight, z);  // T just reached the floor
+          screen::F4 cum;
+          screenRow(z, scale, cum);
+          ahead.keep(s, epoch, t, z, cum);
+        } else {
+          ahead.forget(s);
         }
       }
       if constexpr (kTrace) (*trace)({epoch, steps, s, a, tr.kind, drawnAt, target, detected});

@@ -13,6 +13,7 @@
 
 #include "core/rng.hpp"
 #include "env/environment.hpp"
+#include "explore/boltzmann_screen.hpp"
 
 namespace twofacets {
 
@@ -216,11 +217,23 @@ class BoltzmannMemo {
   // are found only when it is used a second time.
   int choose(int s, const double* q, double t, double uniform) {
     Entry& e = entries_[static_cast<std::size_t>(s)];
-    const bool steadyT = e.valid && sameBits(e.t, t);
-    if (!(steadyT && std::memcmp(e.q.data(), q, sizeof e.q) == 0)) [[unlikely]] {
+    // e.t is the temperature of the state's last choice, also when its row was not kept.
+    const bool steadyT = sameBits(e.t, t);
+    if (!steadyT) [[unlikely]] {
+      // A changing T (DAE after a detection): the row is needed once; the screened choice
+      // (boltzmann_screen.hpp) gives the literal action without its three exps, and the entry
+      // is computed in full when the state is next chosen at the same T.
+      const int a = screenedBoltzmann(q, t, uniform);
+      if (a >= 0) {
+        e.valid = false;
+        e.t = t;
+        return a;
+      }
       update(e, q, t);
-      if (!steadyT) return chooseBoltzmannFromU(e.row, uniform * e.row.sum);
+      return chooseBoltzmannFromU(e.row, uniform * e.row.sum);
     }
+    if (!e.valid || std::memcmp(e.q.data(), q, sizeof e.q) != 0) [[unlikely]]
+      update(e, q, t);
     if (e.cutState == CutState::NotYet) [[unlikely]]
       e.cutState = boltzmannCut(e.row, e.cut) ? CutState::Ready : CutState::None;
     const double u = uniform * e.row.sum;

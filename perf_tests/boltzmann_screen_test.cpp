@@ -88,6 +88,8 @@ TEST(ScreenedChoice, EveryActionItReturnsIsTheLiteralOne) {
   // Each row defers with probability at most 2 * 4 * kScreenMargin (U S within the margin of one
   // of four cumulative weights); 1 % of a million rows is far beyond that (p < 1e-6).
   EXPECT_LT(deferred, kRows / 100);
+  RecordProperty("deferred", deferred);
+  std::printf("deferred %d of %d rows\n", deferred, kRows);
 }
 
 // At and next to every cumulative weight the screen must defer: that is where the literal

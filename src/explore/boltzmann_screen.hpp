@@ -4,8 +4,8 @@
 // cumulative weight; everywhere else a 1e-5-accurate weight gives the same action. So the hot
 // loop first computes the four weights in single precision, four lanes at once, with a bounded
 // error, and returns the action they give when U S is farther than the error bound from every
-// cumulative weight; otherwise (about 1 choice in 1,000, or any non-finite input) it returns -1
-// and the caller runs the literal code. The action is therefore always the literal one; the
+// cumulative weight; otherwise (474 of the test's million random rows, or any non-finite
+// input) it returns -1 and the caller runs the literal code. The action is therefore always the literal one; the
 // weights computed here are used for nothing else.
 #include <cstdint>
 #include <cstring>

@@ -127,6 +127,10 @@ const std::vector<RandomCase> kRandomCases{
     {"S1", "rbe", {}, 38},
     {"S2", "rbe", {"recency.scope=state"}, 20},
     {"S1", "rbe", {"temperature.reset=episode"}, 15},
+    // Rows kept ahead (spec B1) with a larger bonus, and rows that may not be kept at all
+    // (max|Q| / T beyond the rounding bound: every choice is screened on the spot).
+    {"S1", "rbe", {"recency.weight=0.1"}, 6},
+    {"S2", "rbe", {"temperature.floor=1e-6", "q_init.high=100"}, 3},
     {"S1", "dae", {}, 38},
     {"S2", "dae", {"detector.test=as-printed"}, 25},
     {"S1", "dae", {"detector.clear=none"}, 15},

@@ -125,10 +125,12 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
       [[maybe_unused]] bool haveZ = false;
       if constexpr (kUseRecency) {
         a = -1;
+        bool screened = false;  // a screen ran; if it deferred, only the literal code can decide
         if constexpr (kAhead) {
           if (const ScreenCache::Row* kept = ahead.find(s, epoch, t)) {
             z = kept->z;
             haveZ = true;
+            screened = true;
             a = screenChoose(kept->cum, uniform);                        // B1, screened ahead
           } else if (atFloor(t, sched)) {  // the row will be kept at the end of this visit
             clockFreeRow(*recency, s, row, weight, z);
@@ -137,6 +139,7 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
             if (screenAheadSafe(qAbsMax, bonusBound, scale)) {  // B1, screened now, clock-free
               screen::F4 cum;
               screenRow(z, scale, cum);
+              screened = true;
               a = screenChoose(cum, uniform);
             }
           }
@@ -144,7 +147,7 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
         if (a < 0) [[unlikely]] {
           std::array<double, kActions> qp;
           recency->template addBonus<kScope>(s, row, weight, qp.data());  // X1
-          a = screenedBoltzmann(qp.data(), t, uniform);                  // B1, screened now
+          if (!screened) a = screenedBoltzmann(qp.data(), t, uniform);   // B1, screened now
           if (a < 0) {
             const BoltzmannRow w = boltzmannRowFast(qp.data(), t, exp);
             a = chooseBoltzmannFromU(w, uniform * w.sum);                // B1, literal

@@ -1,6 +1,6 @@
 # Every dependency comes from a Debian package (scripts/install-deps.sh); nothing is vendored
 # or downloaded. Libraries without an imported target get an INTERFACE wrapper here.
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # only property/maze_prop links it (value iteration, an oracle for M3)
 find_package(Boost 1.74 REQUIRED CONFIG)
 find_package(Armadillo REQUIRED)  # only stats_tests/stats_oracle_test links it (an independent oracle)
 find_package(CLI11 REQUIRED CONFIG)

@@ -28,7 +28,7 @@ target_include_directories(twofacets_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 target_compile_definitions(twofacets_core PRIVATE TWOFACETS_DEFAULT_SPEC_DIR="${PROJECT_SOURCE_DIR}/spec")
 target_link_libraries(twofacets_core
-  PUBLIC twofacets::pcg toml11::toml11 Boost::headers Eigen3::Eigen
+  PUBLIC twofacets::pcg toml11::toml11 Boost::headers
   PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads twofacets::warnings)
 
 add_executable(twofacets cli/main.cpp cli/run_command.cpp cli/maze_command.cpp)

@@ -97,6 +97,20 @@ inline int signsOf(F4 v) {
 // 1 / T in the form the screen takes: fl(fl(1 / T) log2(e)).
 inline double screenScale(double t) { return (1.0 / t) * kLog2e; }
 
+// screenScale(t), computed again only when t changes (the loop asks for it twice a step, and T
+// is constant at the floor).
+class ScreenScaleOf {
+ public:
+  double operator()(double t) {
+    if (t != t_) t_ = t, scale_ = screenScale(t);  // a NaN t is never equal: always computed
+    return scale_;
+  }
+
+ private:
+  double t_ = std::numeric_limits<double>::quiet_NaN();
+  double scale_ = 0;
+};
+
 // The screened cumulative weights of the row q: cum[k] approximates w_0 + ... + w_k of B1 at the
 // temperature whose screenScale is `scale` (cum[3] the sum). `scale` must be positive and
 // finite. A NaN value or an infinite maximum leaves NaN in cum, which screenChoose turns into -1.

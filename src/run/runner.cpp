@@ -96,7 +96,7 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
   if constexpr (kAhead)
     for (double v : q.q) qAbsMax = std::max(qAbsMax, std::fabs(v));
   double bonusBound = 0;  // |w| (max d + 2 cap) for this epoch
-  double scaleOf = 0, scale = 0;  // screenScale(scaleOf), computed when T changes
+  [[maybe_unused]] ScreenScaleOf scaleOf;
 
   double t = sched.t0;
   double rate = agent.rate.initial;
@@ -135,7 +135,7 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
           } else if (atFloor(t, sched)) {  // the row will be kept at the end of this visit
             clockFreeRow(*recency, s, row, weight, z);
             haveZ = true;
-            if (t != scaleOf) scaleOf = t, scale = screenScale(t);
+            const double scale = scaleOf(t);
             if (screenAheadSafe(qAbsMax, bonusBound, scale)) {  // B1, screened now, clock-free
               screen::F4 cum;
               screenRow(z, scale, cum);
@@ -187,7 +187,7 @@ std::vector<EpochRecord> runSeedLoop(const Scenario& scenario, const AgentParams
         // changed): screen it for the next visit, if that can use it (the same temperature:
         // only at the floor is the next visit's T known now).
         qAbsMax = std::max(qAbsMax, std::fabs(qa));
-        if (t != scaleOf) scaleOf = t, scale = screenScale(t);
+        const double scale = scaleOf(t);
         if (atFloor(t, sched) && screenAheadSafe(qAbsMax, bonusBound, scale)) {
           if (haveZ) setLane(z, a, qa - weight * recency->clock());  // X2 set d = 0, stamp = clock
           else clockFreeRow(*recency, s, qv + QTable::pair(s, 0), weight, z);  // T just reached the floor

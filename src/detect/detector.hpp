@@ -2,9 +2,8 @@
 // D1, D5 (spec/algorithms.md): the change detector of DAE (section 2.2, 4.2, Fig. 7). Per
 // state-action pair it keeps the latest observations in a ring buffer and tests, when asked,
 // whether the latest `window` of them departs from what came before.
-#include <cstdint>
-#include <span>
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -68,17 +67,18 @@ class Detector {
   // Per pair, a ring of capacity_ observations stored twice (slot i and i + capacity_), so the
   // full sample, oldest first, is always the contiguous run starting at head: no copy.
   struct Slot {
+    double last = 0;         // the latest observation, if count > 0
     std::int32_t count = 0;  // observations held, <= capacity_
     std::int32_t head = 0;   // next slot to write
-    std::int32_t same = 0;   // the latest observations equal to each other (finite), <= capacity_
+    std::int32_t same = 0;   // the latest observations with the bits of `last` (finite), <= capacity_
   };
   DetectorParams params_;
   int capacity_;
   double critical_ = 0;  // t_{k+m-2, 1-alpha/2}
   double zHalf_ = 0;     // Phi^-1(alpha/2)
-  // D2-D3 on capacity_ equal finite observations: pooledT gives t = 0 and pooled variance 0
-  // for any such sample (every deviation from the first value is exactly 0), so the decision is
-  // this constant, computed once by the same functions.
+  // D2-D3 on capacity_ identical finite observations: pooledT gives t = 0 and pooled variance
+  // 0 for any such sample (every deviation from the first value is exactly 0), so the decision
+  // is this constant, computed once by the same functions.
   bool identicalRejects_ = false;
   std::vector<double> buffer_;  // pairs * 2 * capacity_
   std::vector<Slot> slots_;
@@ -90,9 +90,18 @@ inline bool Detector::observeAs(std::size_t p, double target, double qBefore, bo
   double* ring = buffer_.data() + p * 2 * cap;
   Slot& slot = slots_[p];
   const double o = kTest == DetectorTest::Calibrated ? target : target - qBefore;
+  // o - last == 0 holds only when both are finite (never for inf or NaN); with equal bits too,
+  // o is the same double as `last`, also for a signed zero.
+  const bool repeat = slot.count > 0 && o - slot.last == 0.0 &&
+                      std::bit_cast<std::uint64_t>(o) == std::bit_cast<std::uint64_t>(slot.last);
+  if constexpr (kTest == DetectorTest::Calibrated) {
+    // All capacity_ observations already have o's bits: writing o over the oldest and moving
+    // the head would leave the same ring, so nothing is written, and the test is the constant.
+    if (repeat && slot.same == capacity_) return testNow && identicalRejects_;
+  }
   const auto head = static_cast<std::size_t>(slot.head);
-  // o - latest == 0 holds exactly when both are finite and equal (never for inf or NaN).
-  slot.same = slot.count > 0 && o - ring[head + cap - 1] == 0.0 ? std::min(slot.same + 1, capacity_) : 1;
+  slot.same = repeat ? std::min(slot.same + 1, capacity_) : 1;
+  slot.last = o;
   ring[head] = o;
   ring[head + cap] = o;
   slot.head = slot.head + 1 == capacity_ ? 0 : slot.head + 1;

@@ -215,23 +215,11 @@ class BoltzmannMemo {
   // At a steady temperature a changed row is usually used again, and its cut points are found
   // at once; at a changing one (T decaying after a reset) a row is rarely seen twice, so they
   // are found only when it is used a second time.
-  int choose(int s, const double* q, double t, double uniform) {
+  [[gnu::always_inline]] int choose(int s, const double* q, double t, double uniform) {
     Entry& e = entries_[static_cast<std::size_t>(s)];
     // e.t is the temperature of the state's last choice, also when its row was not kept.
-    const bool steadyT = sameBits(e.t, t);
-    if (!steadyT) [[unlikely]] {
-      // A changing T (DAE after a detection): the row is needed once; the screened choice
-      // (boltzmann_screen.hpp) gives the literal action without its three exps, and the entry
-      // is computed in full when the state is next chosen at the same T.
-      const int a = screenedBoltzmann(q, t, uniform);
-      if (a >= 0) {
-        e.valid = false;
-        e.t = t;
-        return a;
-      }
-      update(e, q, t);
-      return chooseBoltzmannFromU(e.row, uniform * e.row.sum);
-    }
+    if (!sameBits(e.t, t)) [[unlikely]]
+      return chooseAtNewTemperature(e, q, t, uniform);
     if (!e.valid || std::memcmp(e.q.data(), q, sizeof e.q) != 0) [[unlikely]]
       update(e, q, t);
     if (e.cutState == CutState::NotYet) [[unlikely]]
@@ -251,6 +239,20 @@ class BoltzmannMemo {
     BoltzmannRow row{};
     BoltzmannCut cut{};
   };
+  // A changing T (DAE after a detection): the row is needed once; the screened choice
+  // (boltzmann_screen.hpp) gives the literal action without its three exps, and the entry is
+  // computed in full when the state is next chosen at the same T. Out of line, so that the
+  // steady case the loop inlines stays short.
+  [[gnu::noinline]] int chooseAtNewTemperature(Entry& e, const double* q, double t, double uniform) {
+    const int a = screenedBoltzmann(q, t, uniform);
+    if (a >= 0) {
+      e.valid = false;
+      e.t = t;
+      return a;
+    }
+    update(e, q, t);
+    return chooseBoltzmannFromU(e.row, uniform * e.row.sum);
+  }
   static bool sameBits(double x, double y) {
     return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
   }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -215,6 +216,7 @@ RC_GTEST_PROP(Detector, ObserveDecidesAsTheFreeFunctionsOnTheHeldObservations, (
   const double critical = tCritical(p.alpha, p.window + p.memory - 2);
   const double zHalf = normalQuantileHalfAlpha(p.alpha);
   std::vector<std::vector<double>> held(pairs);
+  std::vector<std::vector<double>> lastTarget(pairs);  // empty or the pair's last target
   const auto cap = static_cast<std::size_t>(detector.sampleSize());
   RC_ASSERT(cap == static_cast<std::size_t>(p.test == DetectorTest::Calibrated ? p.window + p.memory : p.window));
   const int steps = *rc::gen::inRange(0, 200);
@@ -226,13 +228,21 @@ RC_GTEST_PROP(Detector, ObserveDecidesAsTheFreeFunctionsOnTheHeldObservations, (
       held[pair].clear();
       continue;
     }
-    const double target = *rc::gen::weightedOneOf<double>({{4, genReal(-5, 5)}, {1, rc::gen::just(1.0)}});
+    // Mostly the pair's previous target again, so that runs of a whole sample of the same
+    // double occur (the ring is then left as it is), and signed zeros, equal but not the same.
+    const double fresh = *rc::gen::weightedOneOf<double>(
+        {{4, genReal(-5, 5)}, {1, rc::gen::just(1.0)}, {1, rc::gen::element(0.0, -0.0)}});
+    const bool again = !lastTarget[pair].empty() && *rc::gen::weightedElement<int>({{3, 1}, {1, 0}}) == 1;
+    const double target = again ? lastTarget[pair].front() : fresh;
+    lastTarget[pair] = {target};
     const double qBefore = *genReal(-5, 5);
     const bool testNow = *rc::gen::arbitrary<bool>();
     held[pair].push_back(p.test == DetectorTest::Calibrated ? target : target - qBefore);
     if (held[pair].size() > cap) held[pair].erase(held[pair].begin());
     const bool got = detector.observe(pair, target, qBefore, testNow);
-    RC_ASSERT(detector.history(pair) == held[pair]);
+    const std::vector<double> history = detector.history(pair);  // bit for bit, signed zeros too
+    RC_ASSERT(history.size() == held[pair].size());
+    RC_ASSERT(std::memcmp(history.data(), held[pair].data(), history.size() * sizeof(double)) == 0);
     bool expected = false;
     if (testNow && held[pair].size() == cap) {
       ++tests;

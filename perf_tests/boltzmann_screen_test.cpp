@@ -82,6 +82,8 @@ TEST(ScreenedChoice, EveryActionItReturnsIsTheLiteralOne) {
     const double u = uniform01(draw);
     const int screened = screenedBoltzmann(r.q.data(), r.t, u);
     const int literal = sampleBoltzmann(std::span<const double, kActions>(r.q), r.t, same);
+    // The two ways of turning the comparison into an action agree (deferral included).
+    ASSERT_EQ(screenedBoltzmann<ScreenPick::Computed>(r.q.data(), r.t, u), screened) << "row " << n;
     if (screened < 0) ++deferred;
     else ASSERT_EQ(screened, literal) << "row " << n << " u " << u;
   }
@@ -107,6 +109,7 @@ TEST(ScreenedChoice, DefersAtTheCumulativeWeights) {
         if (!(u >= 0 && u < 1)) continue;
         const int screened = screenedBoltzmann(r.q.data(), r.t, u);
         ASSERT_EQ(screened, -1) << "row " << n << " cut " << k << " u " << u;
+        ASSERT_EQ(screenedBoltzmann<ScreenPick::Computed>(r.q.data(), r.t, u), -1);
         ASSERT_GE(literalChoice(r, u), 0);
       }
     }

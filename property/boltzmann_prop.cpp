@@ -242,6 +242,7 @@ RC_GTEST_PROP(Boltzmann, TheScreenedChoiceIsTheLiteralOneOrDefers, ()) {
   for (double u : us) {
     if (!(u >= 0 && u < 1)) continue;
     const int screened = screenedBoltzmann(q.data(), t, u);
+    RC_ASSERT(screenedBoltzmann<ScreenPick::Computed>(q.data(), t, u) == screened);
     if (screened >= 0) RC_ASSERT(screened == chooseBoltzmannFromU(w, u * w.sum));
   }
 }

@@ -244,7 +244,7 @@ class BoltzmannMemo {
   // computed in full when the state is next chosen at the same T. Out of line, so that the
   // steady case the loop inlines stays short.
   [[gnu::noinline]] int chooseAtNewTemperature(Entry& e, const double* q, double t, double uniform) {
-    const int a = screenedBoltzmann(q, t, uniform);
+    const int a = screenedBoltzmann<ScreenPick::Computed>(q, t, uniform);
     if (a >= 0) {
       e.valid = false;
       e.t = t;

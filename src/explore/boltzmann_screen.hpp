@@ -128,8 +128,20 @@ class ScreenScaleOf {
   cum = c + __builtin_shufflevector(zero, c, 0, 1, 4, 5);
 }
 
+// How screenChoose turns the accepted comparison into an action.
+enum class ScreenPick {
+  // Branches: a predicted branch lets the next step start before this step's weights are done.
+  // For rows whose choice is usually the same action (at the floor, one weight dominates).
+  Predicted,
+  // The index of the first lane above U S (bsf): no branch to mispredict, the next step waits
+  // for the weights. For rows whose choice is near random (a high temperature after a reset),
+  // where a predicted branch would mostly be wrong and cost the wait and a flush.
+  Computed,
+};
+
 // B1's action for the draw `uniform` from screened cumulative weights, or -1 when U S is within
 // the margin of one of them (or anything is NaN): then only the literal code can decide.
+template <ScreenPick kPick = ScreenPick::Predicted>
 [[gnu::always_inline]] inline int screenChoose(const screen::F4& cum, double uniform) {
   using namespace screen;
   const float sum = cum[3];
@@ -146,11 +158,10 @@ class ScreenScaleOf {
   std::memcpy(&clearLanes, &clear, sizeof clearLanes);
   if (signsOf(clearLanes) != 0xF) [[unlikely]]
     return -1;
-  // Branches on purpose: the loop is bound by the chain action -> next state -> its row, and a
-  // predicted branch lets the next step start before this step's weights are done (a table
-  // lookup or a bit count would make every step wait for the whole computation). The lanes
-  // below U S are a prefix (the cumulative weights only grow).
+  // The lanes below U S are a prefix (the cumulative weights only grow), and lane 3 (the sum,
+  // with U < 1 and the margin cleared) is above it: `above` has bit 3 set.
   const int above = signsOf(gap);
+  if constexpr (kPick == ScreenPick::Computed) return __builtin_ctz(static_cast<unsigned>(above));
   if (above & 1) return 0;
   if (above & 2) return 1;
   if (above & 4) return 2;
@@ -159,6 +170,7 @@ class ScreenScaleOf {
 
 // The literal action of B1 for the row qp at temperature t, or -1 when the screen cannot vouch
 // for it (then the caller computes the literal weights and choice).
+template <ScreenPick kPick = ScreenPick::Predicted>
 inline int screenedBoltzmann(const double* qp, double t, double uniform) {
   const double scale = screenScale(t);
   if (!(scale > 0.0 && scale <= std::numeric_limits<double>::max())) [[unlikely]]
@@ -167,7 +179,7 @@ inline int screenedBoltzmann(const double* qp, double t, double uniform) {
   std::memcpy(&q, qp, sizeof q);
   screen::F4 cum;
   screenRow(q, scale, cum);
-  return screenChoose(cum, uniform);
+  return screenChoose<kPick>(cum, uniform);
 }
 
 }  // namespace twofacets

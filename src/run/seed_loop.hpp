@@ -148,7 +148,7 @@ class SeedLoop {
       if (a < 0) [[unlikely]] {
         std::array<double, kActions> qp;
         recency_->template addBonus<kScope>(s, row, weight, qp.data());  // X1
-        if (!screened) a = screenedBoltzmann(qp.data(), t, uniform);    // B1, screened now
+        if (!screened) a = screenedBoltzmann<ScreenPick::Computed>(qp.data(), t, uniform);  // B1, screened now
         if (a < 0) {
           const BoltzmannRow w = boltzmannRowFast(qp.data(), t, exp_);
           a = chooseBoltzmannFromU(w, uniform * w.sum);                 // B1, literal

@@ -128,14 +128,17 @@ class ScreenScaleOf {
   cum = c + __builtin_shufflevector(zero, c, 0, 1, 4, 5);
 }
 
-// How screenChoose turns the accepted comparison into an action.
+// How screenChoose turns the accepted comparison into an action (chosen by measurement,
+// docs/performance.md, session 4).
 enum class ScreenPick {
   // Branches: a predicted branch lets the next step start before this step's weights are done.
-  // For rows whose choice is usually the same action (at the floor, one weight dominates).
+  // For rows screened on the chain whose choice usually goes one way (a state's first visit of
+  // an epoch at the floor).
   Predicted,
-  // The index of the first lane above U S (bsf): no branch to mispredict, the next step waits
-  // for the weights. For rows whose choice is near random (a high temperature after a reset),
-  // where a predicted branch would mostly be wrong and cost the wait and a flush.
+  // The index of the first lane above U S (bsf): no branch to mispredict. For rows whose weights
+  // are ready at once (a row kept from the last visit: the chain is a load, a compare and bsf)
+  // and for near-random choices (a high temperature after a reset), where a predicted branch
+  // is often wrong and each miss costs a flush.
   Computed,
 };
 

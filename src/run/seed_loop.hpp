@@ -132,7 +132,7 @@ class SeedLoop {
           z = kept->z;
           haveZ = true;
           screened = true;
-          a = screenChoose(kept->cum, uniform);                        // B1, screened ahead
+          a = screenChoose<ScreenPick::Computed>(kept->cum, uniform);  // B1, screened ahead
         } else if (atFloor(t, h.sched)) {  // the row will be kept at the end of this visit
           clockFreeRow(*recency_, s, row, weight, z);
           haveZ = true;

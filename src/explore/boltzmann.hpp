@@ -259,7 +259,7 @@ class BoltzmannMemo {
   static bool current(const Entry& e, const double* q, double t) {
     return e.valid && sameBits(e.t, t) && std::memcmp(e.q.data(), q, sizeof e.q) == 0;
   }
-  void update(Entry& e, const double* q, double t) const {
+  [[gnu::always_inline]] void update(Entry& e, const double* q, double t) const {
     double top = q[0];  // the comparisons of boltzmannRowFast
     if (top < q[1]) top = q[1];
     if (top < q[2]) top = q[2];

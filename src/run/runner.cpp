@@ -68,7 +68,10 @@ std::vector<EpochRecord> runSeed(const Scenario& scenario, const AgentParams& ag
   auto one = [&]<class Loop>() {
     Loop run(scenario, agent, rng, trace);
     StepState h = run.start();
-    while (!run.done(h)) run.step(h);
+    do {
+      while (!run.step(h)) {
+      }
+    } while (!run.done(h));  // checked once an epoch
     return run.take();
   };
   if (trace != nullptr) return withLoop<true>(agent, one);

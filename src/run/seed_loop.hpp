@@ -108,8 +108,9 @@ class SeedLoop {
   bool done(const StepState& h) const { return h.epoch > sp_.epochs; }
   std::vector<EpochRecord> take() { return std::move(out_); }
 
-  // One step of the current epoch (Fig. 7 steps 6-12); ends the epoch at the goal or the cap.
-  [[gnu::always_inline]] void step(StepState& h) {
+  // One step of the current epoch (Fig. 7 steps 6-12); ends the epoch at the goal or the cap,
+  // and then returns true.
+  [[nodiscard, gnu::always_inline]] bool step(StepState& h) {
     const int s = h.s;
     double t = h.t;
     // R2: this step's uniform was drawn during the previous step and the next one is drawn
@@ -203,7 +204,11 @@ class SeedLoop {
     if constexpr (kTrace) (*trace_)({h.epoch, h.steps, s, a, tr.kind, drawnAt, target, detected});
     h.s = tr.next;
     const bool reached = tr.kind == StepKind::Goal;
-    if (reached || h.steps >= h.cap) [[unlikely]] h = endEpoch(h, reached);
+    if (reached || h.steps >= h.cap) [[unlikely]] {
+      h = endEpoch(h, reached);
+      return true;
+    }
+    return false;
   }
 
  private:

@@ -76,9 +76,9 @@ class SeedLoop {
         rng_(rng),
         trace_(trace),
         q_(initialQ(scenario.phases.front().env.states(), agent.qInit, rng_)),  // L1
-        memo_(kUseRecency ? 0 : scenario.phases.front().env.states(), kUseDetector ? expKernel() : libmExp),
-        ahead_(kAhead ? scenario.phases.front().env.states() : 0),
-        exp_(expKernel()) {  // B1's exp: std::exp's bits
+        exp_(expKernel()),  // B1's exp: std::exp's bits
+        memo_(kUseRecency ? 0 : scenario.phases.front().env.states(), kUseDetector ? exp_ : libmExp),
+        ahead_(kAhead ? scenario.phases.front().env.states() : 0) {
     for (const auto& ph : scenario.phases) vstar_.push_back(optimalValues(ph.env.maze(), sp_.rewards, agent.gamma));
     const int states = scenario.phases.front().env.states();
     if constexpr (kUseRecency) recency_.emplace(states, agent.recency.scope, agent.recency.decay);
@@ -243,10 +243,10 @@ class SeedLoop {
   QTable q_;
   std::optional<Recency> recency_;
   std::optional<Detector> detector_;
+  ExpFn exp_;           // looked up once a seed, before memo_ takes it
   BoltzmannMemo memo_;  // B1 without the bonus: rows recur unchanged
   ScreenCache ahead_;
   ScreenScaleOf scaleOf_;
-  ExpFn exp_;
   std::vector<EpochRecord> out_;
   int counted_ = 0;  // epochs that advance the maze schedule (A13)
 };

@@ -1,6 +1,8 @@
 // twofacets_bench: environment steps per second (items_per_second = steps) of
 //   preset/<scenario>/<agent>   runSeed of one agent preset, seeds cycling 0..99: everything a
 //                               run does per seed (L1, the epoch loop, the P3 records);
+//   at_floor/<scenario>/<agent> the same with T at its floor from the start (--set temperature.t0):
+//                               no step in a temperature decay, what the other steps cost;
 //   env_floor                   a bare environment-step loop with random actions, the floor;
 //   naive/q, naive/rbe          the shared baseline, compiled in (see below);
 //   sweep/<scenario>/<agent>/threads:N   runSeeds over many seeds on N threads (wall time);
@@ -11,6 +13,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -32,17 +35,25 @@ struct Loaded {
   Scenario scenario;
 };
 
-// Resolved once per (scenario, agent): the spec files are read outside the timed loops.
-const Loaded& loaded(const std::string& sc, const std::string& agent) {
+// Resolved once per (scenario, agent, readings): the spec files are read outside the timed loops.
+const Loaded& loaded(const std::string& sc, const std::string& agent, const std::vector<std::string>& sets = {}) {
   static std::map<std::string, Loaded> cache;
-  const std::string key = sc + "/" + agent;
+  std::string key = sc + "/" + agent;
+  for (const auto& kv : sets) key += " " + kv;
   auto it = cache.find(key);
   if (it == cache.end()) {
-    RunConfig c = resolveRun(TWOFACETS_SPEC_DIR, sc, agent, {});
+    RunConfig c = resolveRun(TWOFACETS_SPEC_DIR, sc, agent, sets);
     Scenario s = buildScenario(c.scenario);
     it = cache.emplace(key, Loaded{std::move(c), std::move(s)}).first;
   }
   return it->second;
+}
+
+// The shortest decimal that reads back as v (a --set value that is exactly v).
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 std::int64_t stepsOf(const std::vector<EpochRecord>& records) {
@@ -51,8 +62,9 @@ std::int64_t stepsOf(const std::vector<EpochRecord>& records) {
   return n;
 }
 
-void presetBenchmark(benchmark::State& state, const std::string& sc, const std::string& agent) {
-  const Loaded& l = loaded(sc, agent);
+void presetBenchmark(benchmark::State& state, const std::string& sc, const std::string& agent,
+                     const std::vector<std::string>& sets = {}) {
+  const Loaded& l = loaded(sc, agent, sets);
   std::int64_t steps = 0;
   std::uint64_t seed = 0;
   for (auto _ : state) {
@@ -192,6 +204,17 @@ void registerAll() {
                                    [sc, agent](benchmark::State& st) { presetBenchmark(st, sc, agent); })
           ->Unit(benchmark::kMillisecond)
           ->MinTime(1.0);
+  // The same presets with T starting at (and every detection resetting it to) the floor: no
+  // step is in a temperature decay. An upper bound on what the decay phases cost, measured
+  // (docs/performance.md, session 5); the runs differ from the presets' (more detections).
+  for (const char* sc : {"S1", "S2"})
+    for (const char* agent : {"q_tmin0.05", "rbe", "dae", "rbdae"}) {
+      const std::vector<std::string> sets{"temperature.t0=" + shortest(loaded(sc, agent).config.agent.temperature.floor)};
+      benchmark::RegisterBenchmark((std::string("at_floor/") + sc + "/" + agent).c_str(),
+                                   [sc, agent, sets](benchmark::State& st) { presetBenchmark(st, sc, agent, sets); })
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(1.0);
+    }
   benchmark::RegisterBenchmark("env_floor", envFloor)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("naive/q", [](benchmark::State& st) { naiveLoop(st, false); })
       ->Unit(benchmark::kMillisecond);

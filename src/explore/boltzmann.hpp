@@ -218,8 +218,15 @@ class BoltzmannMemo {
   [[gnu::always_inline]] int choose(int s, const double* q, double t, double uniform) {
     Entry& e = entries_[static_cast<std::size_t>(s)];
     // e.t is the temperature of the state's last choice, also when its row was not kept.
-    if (!sameBits(e.t, t)) [[unlikely]]
+    if (!sameBits(e.t, t)) [[unlikely]] {
+      const int a = screenedBoltzmann<ScreenPick::Computed>(q, t, uniform);
+      if (a >= 0) [[likely]] {
+        e.valid = false;
+        e.t = t;
+        return a;
+      }
       return chooseAtNewTemperature(e, q, t, uniform);
+    }
     if (!e.valid || std::memcmp(e.q.data(), q, sizeof e.q) != 0) [[unlikely]]
       update(e, q, t);
     if (e.cutState == CutState::NotYet) [[unlikely]]
@@ -244,12 +251,6 @@ class BoltzmannMemo {
   // computed in full when the state is next chosen at the same T. Out of line, so that the
   // steady case the loop inlines stays short.
   [[gnu::noinline]] int chooseAtNewTemperature(Entry& e, const double* q, double t, double uniform) {
-    const int a = screenedBoltzmann<ScreenPick::Computed>(q, t, uniform);
-    if (a >= 0) {
-      e.valid = false;
-      e.t = t;
-      return a;
-    }
     update(e, q, t);
     return chooseBoltzmannFromU(e.row, uniform * e.row.sum);
   }

@@ -174,7 +174,7 @@ template <ScreenPick kPick = ScreenPick::Predicted>
 // The literal action of B1 for the row qp at temperature t, or -1 when the screen cannot vouch
 // for it (then the caller computes the literal weights and choice).
 template <ScreenPick kPick = ScreenPick::Predicted>
-inline int screenedBoltzmann(const double* qp, double t, double uniform) {
+[[gnu::always_inline]] inline int screenedBoltzmann(const double* qp, double t, double uniform) {
   const double scale = screenScale(t);
   if (!(scale > 0.0 && scale <= std::numeric_limits<double>::max())) [[unlikely]]
     return -1;

@@ -218,6 +218,10 @@ class BoltzmannMemo {
   [[gnu::always_inline]] int choose(int s, const double* q, double t, double uniform) {
     Entry& e = entries_[static_cast<std::size_t>(s)];
     // e.t is the temperature of the state's last choice, also when its row was not kept.
+    // A changing T (DAE after a detection): the row is needed once; the screened choice
+    // (boltzmann_screen.hpp) gives the literal action without its exps, and the entry is
+    // computed in full when the state is next chosen at the same T. Inline: these are half of
+    // DAE's steps, and a call spills the loop's registers (docs/performance.md, session 5).
     if (!sameBits(e.t, t)) [[unlikely]] {
       const int a = screenedBoltzmann<ScreenPick::Computed>(q, t, uniform);
       if (a >= 0) [[likely]] {
@@ -246,10 +250,7 @@ class BoltzmannMemo {
     BoltzmannRow row{};
     BoltzmannCut cut{};
   };
-  // A changing T (DAE after a detection): the row is needed once; the screened choice
-  // (boltzmann_screen.hpp) gives the literal action without its three exps, and the entry is
-  // computed in full when the state is next chosen at the same T. Out of line, so that the
-  // steady case the loop inlines stays short.
+  // The screen deferred at a new temperature: the literal row and choice, out of line (rare).
   [[gnu::noinline]] int chooseAtNewTemperature(Entry& e, const double* q, double t, double uniform) {
     update(e, q, t);
     return chooseBoltzmannFromU(e.row, uniform * e.row.sum);

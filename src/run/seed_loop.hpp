@@ -189,8 +189,8 @@ class SeedLoop {
       // changed): screen it for the next visit, if that can use it (the same temperature:
       // only at the floor is the next visit's T known now).
       h.qAbsMax = std::max(h.qAbsMax, std::fabs(qa));
-      const double scale = scaleOf_(t);
-      if (atFloor(t, h.sched) && screenAheadSafe(h.qAbsMax, h.bonusBound, scale)) {
+      double scale;  // only at the floor: in a decay it would be a division a step for nothing
+      if (atFloor(t, h.sched) && screenAheadSafe(h.qAbsMax, h.bonusBound, scale = scaleOf_(t))) {
         if (haveZ) setLane(z, a, qa - weight * recency_->clock());  // X2 set d = 0, stamp = clock
         else clockFreeRow(*recency_, s, qv + QTable::pair(s, 0), weight, z);  // T just reached the floor
         screen::F4 cum;

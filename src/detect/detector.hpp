@@ -4,6 +4,7 @@
 // whether the latest `window` of them departs from what came before.
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -67,10 +68,12 @@ class Detector {
   // Per pair, a ring of capacity_ observations stored twice (slot i and i + capacity_), so the
   // full sample, oldest first, is always the contiguous run starting at head: no copy.
   struct Slot {
-    double last = 0;         // the latest observation, if count > 0
+    std::uint64_t last = 0;  // the bits of the latest observation, if count > 0
     std::int32_t count = 0;  // observations held, <= capacity_
     std::int32_t head = 0;   // next slot to write
-    std::int32_t same = 0;   // the latest observations with the bits of `last` (finite), <= capacity_
+    // The latest observations with the bits of `last`, <= capacity_; 0 if it is not finite (so
+    // that same > 0 and equal bits make a new observation a repeat of a finite one).
+    std::int32_t same = 0;
   };
   DetectorParams params_;
   int capacity_;
@@ -90,18 +93,17 @@ inline bool Detector::observeAs(std::size_t p, double target, double qBefore, bo
   double* ring = buffer_.data() + p * 2 * cap;
   Slot& slot = slots_[p];
   const double o = kTest == DetectorTest::Calibrated ? target : target - qBefore;
-  // o - last == 0 holds only when both are finite (never for inf or NaN); with equal bits too,
-  // o is the same double as `last`, also for a signed zero.
-  const bool repeat = slot.count > 0 && o - slot.last == 0.0 &&
-                      std::bit_cast<std::uint64_t>(o) == std::bit_cast<std::uint64_t>(slot.last);
+  // Equal bits: o is the same double as `last`, also for a signed zero; same > 0: it is finite.
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(o);
+  const bool repeat = bits == slot.last && slot.same > 0;
   if constexpr (kTest == DetectorTest::Calibrated) {
     // All capacity_ observations already have o's bits: writing o over the oldest and moving
     // the head would leave the same ring, so nothing is written, and the test is the constant.
     if (repeat && slot.same == capacity_) return testNow && identicalRejects_;
   }
   const auto head = static_cast<std::size_t>(slot.head);
-  slot.same = repeat ? std::min(slot.same + 1, capacity_) : 1;
-  slot.last = o;
+  slot.same = repeat ? std::min(slot.same + 1, capacity_) : static_cast<std::int32_t>(std::isfinite(o));
+  slot.last = bits;
   ring[head] = o;
   ring[head + cap] = o;
   slot.head = slot.head + 1 == capacity_ ? 0 : slot.head + 1;

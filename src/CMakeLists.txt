@@ -1,5 +1,6 @@
 # twofacets::core, the library: everything the command line does is callable from here.
 add_library(twofacets_core
+  core/files.cpp
   maze/maze.cpp maze/optimal.cpp maze/constraints.cpp
   env/environment.cpp
   explore/boltzmann.cpp explore/recency.cpp

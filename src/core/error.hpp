@@ -12,4 +12,11 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The input was fine but the machine could not do the work: a full disk, an I/O error, memory
+// or threads that cannot be had. One line naming what failed; the command line exits with 1.
+class ResourceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace twofacets

@@ -13,7 +13,6 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
-#include <openssl/evp.h>
 
 #include "core/error.hpp"
 #include "twofacets/version_info.hpp"
@@ -92,34 +91,6 @@ std::string runEpochsCsv(const Scenario& scenario, const AgentParams& agent, std
   return joinCsv(runSeedsFormatted(scenario, agent, rootSeed, seeds, threads, lines, progress));
 }
 
-std::optional<std::string> readFileIfPresent(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
-
-std::string readFileText(const std::string& path) {
-  auto text = readFileIfPresent(path);
-  if (!text) throw InputError(path + ": cannot open file");
-  return std::move(*text);
-}
-
-std::string sha256File(const std::string& path) {
-  const std::string data = readFileText(path);
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  EVP_Digest(data.data(), data.size(), md, &len, EVP_sha256(), nullptr);
-  static const char* hex = "0123456789abcdef";
-  std::string out;
-  for (unsigned int i = 0; i < len; ++i) {
-    out += hex[md[i] >> 4];
-    out += hex[md[i] & 15];
-  }
-  return out;
-}
-
 std::string manifestJson(const RunConfig& c, SeedRange seeds, int threads, const std::vector<std::string>& argv) {
   using nlohmann::ordered_json;
   ordered_json j;
@@ -159,26 +130,6 @@ std::string manifestJson(const RunConfig& c, SeedRange seeds, int threads, const
   for (const auto& f : c.files) files[f] = sha256File(f);
   j["spec_files_sha256"] = files;
   return j.dump(2) + "\n";
-}
-
-void writeFileAtomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write file");
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(path + ": write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot rename into place: " + ec.message());
-  }
 }
 
 }  // namespace twofacets

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "config/spec.hpp"
+#include "core/files.hpp"
 #include "run/sweep.hpp"
 
 namespace twofacets {
@@ -27,14 +28,5 @@ std::string runEpochsCsv(const Scenario& scenario, const AgentParams& agent, std
 std::string manifestJson(const RunConfig& config, SeedRange seeds, int threads,
                          const std::vector<std::string>& argv);
 
-// Writes `content` to `path` atomically (temporary file, then rename). Throws InputError.
-void writeFileAtomic(const std::string& path, const std::string& content);
-
-std::string sha256File(const std::string& path);
-
-// The whole file as bytes; InputError "<path>: cannot open file" when it cannot be opened.
-std::string readFileText(const std::string& path);
-// The whole file, or nothing when it cannot be opened (an output that may not exist yet).
-std::optional<std::string> readFileIfPresent(const std::string& path);
 
 }  // namespace twofacets

@@ -1,6 +1,6 @@
 # twofacets::core, the library: everything the command line does is callable from here.
 add_library(twofacets_core
-  core/files.cpp
+  core/files.cpp core/seal.cpp core/folder_lock.cpp core/staged_files.cpp run/identity.cpp run/results_check.cpp run/run_folder.cpp
   maze/maze.cpp maze/optimal.cpp maze/constraints.cpp
   env/environment.cpp
   explore/boltzmann.cpp explore/recency.cpp

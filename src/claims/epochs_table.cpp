@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "core/files.hpp"
+#include "run/results_check.hpp"
 
 #include "core/error.hpp"
 
@@ -56,14 +57,8 @@ std::string epochsPath(const std::string& resultsDir, const std::string& scenari
 }
 
 EpochTable readEpochTable(const std::string& path, const std::string& scenario, const std::string& agent) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file (results of scenario " + scenario + ", agent " + agent + ")");
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<std::size_t>(in.tellg());
-  in.seekg(0, std::ios::beg);
-  std::string data(size, '\0');
-  if (!in.read(data.data(), static_cast<std::streamsize>(size))) throw InputError(path + ": read failed");
-  const std::string_view all(data);
+  const CheckedEpochs checked = readCheckedEpochs(path, scenario, agent);
+  const std::string_view all = checked.body();
 
   std::size_t pos = 0, lineNo = 0;
   auto nextLine = [&](std::string_view& line) {
@@ -119,7 +114,7 @@ EpochTable readEpochTable(const std::string& path, const std::string& scenario, 
 
   EpochTable t;
   t.path = path;
-  t.sha256 = sha256Hex(all);
+  t.sha256 = sha256Hex(checked.text);
   t.scenario = scenario;
   t.agent = agent;
   // The epochs of the first seed fix E; every seed must have exactly 1..E.
@@ -149,6 +144,14 @@ EpochTable readEpochTable(const std::string& path, const std::string& scenario, 
       throw InputError(path + ": seed " + std::to_string(seed) + " has duplicate epochs");
     t.seeds.push_back(seed);
   }
+  // The rows hold what the manifest says they hold: no seed missing, added or cut short.
+  if (t.epochs != checked.epochs)
+    throw InputError(path + ": " + std::to_string(t.epochs) + " epochs a seed, its manifest records " +
+                     std::to_string(checked.epochs));
+  if (t.seeds.front() != checked.seeds.first || t.seeds.back() != checked.seeds.last ||
+      t.seeds.size() != checked.seeds.count())
+    throw InputError(path + ": seeds " + seedRanges(t.seeds) + ", its manifest records " +
+                     std::to_string(checked.seeds.first) + "-" + std::to_string(checked.seeds.last));
   return t;
 }
 

@@ -29,9 +29,10 @@ struct EpochTable {
 
 std::string epochsPath(const std::string& resultsDir, const std::string& scenario, const std::string& agent);
 
-// Reads and checks the file: header columns present, every row well formed, scenario and agent
+// Reads and checks the file: its seal and the manifest.json beside it (run/results_check.hpp,
+// O6), header columns present, every row well formed, scenario and agent
 // columns equal to the expected names, no duplicate (seed, epoch), every seed with the same
-// complete run of epochs 1..E. Throws a one-line InputError ("path:line: ...").
+// complete run of epochs 1..E, and exactly the seeds and epochs the manifest records. Throws a one-line InputError ("path:line: ...").
 EpochTable readEpochTable(const std::string& path, const std::string& scenario, const std::string& agent);
 
 // "0-999" or "0-4,7,9-12": a sorted seed list in ranges, for reports.

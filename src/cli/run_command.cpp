@@ -8,7 +8,10 @@
 #include "cli/common_flags.hpp"
 #include "config/spec.hpp"
 #include "core/error.hpp"
+#include "core/seal.hpp"
+#include "run/identity.hpp"
 #include "run/output.hpp"
+#include "run/run_folder.hpp"
 #include "run/sweep.hpp"
 
 namespace twofacets::cli {
@@ -18,6 +21,7 @@ struct RunOptions {
   std::string scenario, agent, seeds = "0-0", out = ".", spec;
   std::vector<std::string> sets;
   int threads = 0;
+  bool replace = false;
 };
 }  // namespace
 
@@ -28,8 +32,10 @@ Action addRun(CLI::App& app, const std::vector<std::string>& argv) {
   cmd->add_option("--agent", o->agent, "Agent preset in spec/agents (q_tmin0.05, q_tmin1.5, q_tmin2, rbe, dae, rbdae) or a .toml file")->required();
   cmd->add_option("--set", o->sets, "Override a parameter, key=value (keys: spec/agents/base.toml, spec/scenarios/base.toml); repeatable");
   cmd->add_option("--seeds", o->seeds, "Seed range A-B, inclusive")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
-  cmd->add_option("--out", o->out, "Output folder (created if missing)")->capture_default_str();
+  addThreadsFlag(cmd, o->threads, "Worker threads, 0 to 1024 (0: all cores)");
+  cmd->add_option("--out", o->out, "Output folder (created if missing; refused if it holds results, unless --replace)")
+      ->capture_default_str();
+  cmd->add_flag("--replace", o->replace, "Replace the results the --out folder already holds (both files, or neither)");
   addSpecFlag(cmd, o->spec);
   return [o, argv]() -> int {
     const int threads = resolveThreads(o->threads, "--threads");
@@ -40,6 +46,7 @@ Action addRun(CLI::App& app, const std::vector<std::string>& argv) {
     std::filesystem::create_directories(o->out, ec);
     if (ec || !std::filesystem::is_directory(o->out))
       throw InputError("--out " + o->out + ": cannot create the folder");
+    checkRunFolder(o->out, o->replace, "--out");
     const bool tty = ::isatty(2) != 0;
     ProgressFn progress;
     if (tty)
@@ -48,9 +55,10 @@ Action addRun(CLI::App& app, const std::vector<std::string>& argv) {
                      static_cast<unsigned long long>(total));
         if (done == total) std::fprintf(stderr, "\n");
       };
-    const std::string csv = runEpochsCsv(scenario, config.agent, config.rootSeed, seeds, threads, progress);
-    writeFileAtomic(o->out + "/manifest.json", manifestJson(config, seeds, threads, argv));
-    writeFileAtomic(o->out + "/epochs.csv", csv);
+    std::string csv =
+        sealCsv(runEpochsCsv(scenario, config.agent, config.rootSeed, seeds, threads, progress), runParamsSha256(config));
+    std::string manifest = manifestJson(config, seeds, threads, argv, csv);
+    writeRunFolder(o->out, o->replace, "--out", std::move(csv), std::move(manifest));
     return 0;
   };
 }

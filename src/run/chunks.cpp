@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "core/error.hpp"
+#include "core/seal.hpp"
 #include "run/output.hpp"
 
 namespace twofacets {
@@ -91,11 +92,13 @@ std::optional<EpochRow> parseEpochRow(std::string_view line) {
   return r;
 }
 
-std::string chunkProblem(std::string_view text, const ChunkSpec& spec) {
+namespace {
+
+// Why `body` (the seal removed) is not the rows `spec` names, or "".
+std::string bodyProblem(std::string_view text, const ChunkSpec& spec) {
   const std::string_view header = kEpochsHeader;
   if (text.substr(0, header.size()) != header || text.size() == header.size() || text[header.size()] != '\n')
     return "the header is not epochs.csv's";
-  if (text.back() != '\n') return "the last row is cut short";
   if (spec.epochs < 1) return "the scenario has no epochs";
   const std::uint64_t rows = spec.seeds.count() * static_cast<std::uint64_t>(spec.epochs);
   std::uint64_t row = 0;
@@ -116,6 +119,25 @@ std::string chunkProblem(std::string_view text, const ChunkSpec& spec) {
     ++row;
   }
   if (row != rows) return std::to_string(row) + " rows, expected " + std::to_string(rows);
+  return "";
+}
+
+}  // namespace
+
+std::string_view checkedChunkBody(std::string_view text, const ChunkSpec& spec, const std::string& path) {
+  const Unsealed u = unsealCsv(text, path, spec.paramsSha256, "this sweep's parameters (another run's chunk?)");
+  if (const std::string problem = bodyProblem(u.body, spec); !problem.empty())
+    throw InputError(path + ": " + problem);
+  return u.body;
+}
+
+std::string chunkProblem(std::string_view text, const ChunkSpec& spec) {
+  try {
+    checkedChunkBody(text, spec, "chunk");
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    return what.substr(std::string_view("chunk: ").size());
+  }
   return "";
 }
 

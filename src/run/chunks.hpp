@@ -50,15 +50,20 @@ struct EpochRow {
 // nullopt unless the line has the header's 11 fields with a whole-number seed and epoch.
 std::optional<EpochRow> parseEpochRow(std::string_view line);
 
-// What one chunk file must hold: the header, then every seed of `seeds` in order, each with
-// epochs 1..epochs in order, every row of this scenario and agent, and a final newline.
+// What one chunk file must hold: an intact seal (core/seal.hpp) made with these parameters
+// (run/identity.hpp), then the header, every seed of `seeds` in order, each with epochs
+// 1..epochs in order, every row of this scenario and agent.
 struct ChunkSpec {
   std::string scenario;
   std::string agent;
   SeedRange seeds;
   int epochs = 0;
+  std::string paramsSha256;
 };
 // Why `text` is not such a chunk, or "" if it is. A sweep recomputes a chunk that fails.
 std::string chunkProblem(std::string_view text, const ChunkSpec& spec);
+// The same checks; the chunk's header and rows (the seal removed), or an InputError naming
+// `path` and the first problem. Merge reads chunks with it.
+std::string_view checkedChunkBody(std::string_view text, const ChunkSpec& spec, const std::string& path);
 
 }  // namespace twofacets

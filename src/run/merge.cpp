@@ -9,6 +9,12 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/folder_lock.hpp"
+#include "core/json_seal.hpp"
+#include "core/seal.hpp"
+#include "core/staged_files.hpp"
+#include "run/manifest_document.hpp"
+#include "run/sweep_job.hpp"
 #include "run/chunks.hpp"
 #include "run/output.hpp"
 
@@ -108,22 +114,29 @@ std::string pairDir(const std::string& out, const PlanPair& pair) {
 PairManifest readPairManifest(const std::string& pairFolder, const PlanPair& pair) {
   const std::string path = pairFolder + "/manifest.json";
   const std::string pairName = pair.scenario + "/" + pair.agent;
-  if (!fs::is_regular_file(path))
-    throw InputError("merge " + pairName + ": no " + path + " (has the sweep run for this pair?)");
+  const auto text = readFileIfPresent(path);
+  if (!text) throw InputError("merge " + pairName + ": no " + path + " (has the sweep run for this pair?)");
   try {
-    const auto j = nlohmann::json::parse(readFileText(path));
+    auto j = unsealJson(*text, path);
     if (j.at("scenario").get<std::string>() != pair.scenario || j.at("agent").get<std::string>() != pair.agent)
       throw InputError("merge " + pairName + ": " + path + " is the manifest of another pair");
     const auto epochs = j.at("scenario_parameters").at("epoch.count").get<long long>();
     if (epochs < 1 || epochs > 1'000'000'000) throw InputError("merge " + pairName + ": " + path + ": epoch.count out of range");
     const auto& seeds = j.at("seeds");
-    return {static_cast<int>(epochs), {seeds.at("first").get<std::uint64_t>(), seeds.at("last").get<std::uint64_t>()}};
+    PairManifest m{static_cast<int>(epochs),
+                   {seeds.at("first").get<std::uint64_t>(), seeds.at("last").get<std::uint64_t>()},
+                   j.at("params_sha256").get<std::string>(),
+                   ""};
+    j.erase("outputs");
+    m.document = j.dump();
+    return m;
   } catch (const nlohmann::json::exception& e) {
     throw InputError("merge " + pairName + ": " + path + ": not a sweep manifest (" + e.what() + ")");
   }
 }
 
-std::string mergeChunks(const std::string& pairFolder, const PlanPair& pair, SeedRange seeds, int epochs) {
+std::string mergeChunks(const std::string& pairFolder, const PlanPair& pair, SeedRange seeds, int epochs,
+                        const std::string& paramsSha256) {
   const std::string pairName = pair.scenario + "/" + pair.agent;
   const std::string folder = (fs::path(pairFolder) / "chunks").string();
   const std::string_view header = kEpochsHeader;
@@ -131,7 +144,11 @@ std::string mergeChunks(const std::string& pairFolder, const PlanPair& pair, See
   out += '\n';
   SeedSequence sequence(pairName, seeds, epochs);
   for (const auto& f : listChunks(folder, pairName)) {
-    const std::string text = readFileText(f.path);
+    const std::string file = readFileText(f.path);
+    const std::string_view text =
+        unsealCsv(file, "merge " + pairName + ": " + f.path, paramsSha256,
+                  "the sweep's parameters in " + pairFolder + "/manifest.json (another run's chunk?)")
+            .body;
     if (text.compare(0, header.size(), header) != 0 || text.size() == header.size() || text[header.size()] != '\n')
       throw InputError("merge " + pairName + ": " + f.path + " does not start with the epochs.csv header");
     std::optional<std::uint64_t> low, high;
@@ -167,26 +184,43 @@ std::string mergeChunks(const std::string& pairFolder, const PlanPair& pair, See
                     "is missing from " + f.path + ", whose name states seeds " + SeedSequence::range(f.named));
   }
   sequence.finish(folder);
-  return out;
+  return sealCsv(std::move(out), paramsSha256);
 }
 
 MergeSummary mergePlan(const Plan& plan, const std::string& out, SeedRange seeds) {
+  if (!fs::is_directory(out)) throw InputError("--out " + out + ": no such folder (has the sweep run?)");
+  const FolderLock alone = FolderLock::take(out, kSweepLock, FolderLock::Mode::exclusive,
+                                            out + ": a sweep is writing into this folder; merge after it has finished");
+  const auto record = readFileIfPresent(out + "/sweep.json");
+  const auto swept = record ? unsealJson(*record, out + "/sweep.json") : nlohmann::ordered_json();
   MergeSummary s;
+  StagedFiles staged(out);
   for (const auto& pair : plan.pairs()) {
     const std::string folder = pairDir(out, pair);
     const PairManifest m = readPairManifest(folder, pair);
+    const std::string key = pair.scenario + "/" + pair.agent;
+    if (swept.is_object() && (!swept.contains("pairs") || !swept["pairs"].contains(key) ||
+                              swept["pairs"][key] != m.paramsSha256))
+      throw InputError("merge " + key + ": " + folder + "/manifest.json: its parameters are not those " + out +
+                       "/sweep.json records for the pair (mixed folders?)");
     std::string text;
     try {
-      text = mergeChunks(folder, pair, seeds, m.epochs);
+      text = mergeChunks(folder, pair, seeds, m.epochs, m.paramsSha256);
     } catch (const InputError& e) {
       if (m.seeds.first == seeds.first && m.seeds.last == seeds.last) throw;
       throw InputError(std::string(e.what()) + "; the sweep ran seeds " + std::to_string(m.seeds.first) + "-" +
                        std::to_string(m.seeds.last) + ", give merge the same --seeds");
     }
-    writeFileAtomic(folder + "/epochs.csv", text);
+    // The manifest says which epochs.csv it belongs to, so readers find a replaced or stale one.
+    auto manifest = nlohmann::ordered_json::parse(m.document);
+    manifest["outputs"] = {{"epochs.csv", epochsOutputRecord(text, folder + "/epochs.csv", seeds, m.epochs)}};
+    const std::string rel = pair.scenario + "/" + pair.agent;
+    staged.add(rel + "/epochs.csv", std::move(text));
+    staged.add(rel + "/manifest.json", sealJson(std::move(manifest)));
     ++s.pairs;
     s.rows += seeds.count() * static_cast<std::uint64_t>(m.epochs);
   }
+  staged.commit();
   return s;
 }
 

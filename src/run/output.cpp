@@ -15,6 +15,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/json_seal.hpp"
+#include "core/seal.hpp"
+#include "run/identity.hpp"
+#include "run/manifest_document.hpp"
 #include "twofacets/version_info.hpp"
 
 namespace twofacets {
@@ -91,7 +95,8 @@ std::string runEpochsCsv(const Scenario& scenario, const AgentParams& agent, std
   return joinCsv(runSeedsFormatted(scenario, agent, rootSeed, seeds, threads, lines, progress));
 }
 
-std::string manifestJson(const RunConfig& c, SeedRange seeds, int threads, const std::vector<std::string>& argv) {
+nlohmann::ordered_json manifestDocument(const RunConfig& c, SeedRange seeds, int threads,
+                                        const std::vector<std::string>& argv) {
   using nlohmann::ordered_json;
   ordered_json j;
   j["tool"] = "twofacets";
@@ -127,9 +132,27 @@ std::string manifestJson(const RunConfig& c, SeedRange seeds, int threads, const
   j["scenario_parameters"] = sp;
   j["parameter_origins"] = {{"agent", af}, {"scenario", sf}};
   ordered_json files = ordered_json::object();
-  for (const auto& f : c.files) files[f] = sha256File(f);
+  for (const auto& f : c.files) files[f] = sha256File(f, kSpecFileLimit);
   j["spec_files_sha256"] = files;
-  return j.dump(2) + "\n";
+  j["params_sha256"] = runParamsSha256(c);
+  return j;
+}
+
+nlohmann::ordered_json epochsOutputRecord(std::string_view sealedEpochs, const std::string& origin, SeedRange seeds,
+                                          int epochs) {
+  const Unsealed u = unsealCsv(sealedEpochs, origin);
+  return {{"lines", u.seal.lines},
+          {"inputs", u.seal.inputs},
+          {"sha256", u.seal.sha256},
+          {"seeds", {{"first", seeds.first}, {"last", seeds.last}}},
+          {"epochs", epochs}};
+}
+
+std::string manifestJson(const RunConfig& c, SeedRange seeds, int threads, const std::vector<std::string>& argv,
+                         std::string_view sealedEpochs) {
+  auto j = manifestDocument(c, seeds, threads, argv);
+  j["outputs"] = {{"epochs.csv", epochsOutputRecord(sealedEpochs, "epochs.csv", seeds, c.scenario.epochs)}};
+  return sealJson(std::move(j));
 }
 
 }  // namespace twofacets

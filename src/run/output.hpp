@@ -15,6 +15,8 @@ inline constexpr const char* kEpochsHeader =
     "scenario,agent,seed,epoch,maze,steps,reached_goal,estimation_error,detections,temperature,"
     "learning_rate";
 
+// epochs.csv's header and rows; the file as written is this sealed with the run's parameters
+// (sealCsv(body, runParamsSha256(config)), core/seal.hpp).
 std::string epochsCsv(const Scenario& scenario, const AgentParams& agent,
                       const std::vector<SeedResult>& results);
 // One seed's lines of epochs.csv (no header): epochsCsv is the header and these in seed order.
@@ -24,9 +26,11 @@ std::string epochsCsvLines(const Scenario& scenario, const AgentParams& agent, c
 std::string runEpochsCsv(const Scenario& scenario, const AgentParams& agent, std::uint64_t rootSeed,
                          SeedRange seeds, int threads, const ProgressFn& progress = {});
 
-// The manifest: every resolved parameter, seeds, spec file hashes, commit, compiler, version.
+// The manifest of `run`: every resolved parameter, seeds, spec file hashes, commit, compiler,
+// version, params_sha256 (run/identity.hpp) and, under "outputs", the seal of epochs.csv with its
+// seeds and epoch count (O6); sealed itself (O7). `sealedEpochs` is the epochs.csv it describes.
 std::string manifestJson(const RunConfig& config, SeedRange seeds, int threads,
-                         const std::vector<std::string>& argv);
+                         const std::vector<std::string>& argv, std::string_view sealedEpochs);
 
 
 }  // namespace twofacets

@@ -1,7 +1,6 @@
 #include "run/plan.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <set>
 
 #include <toml.hpp>
@@ -140,7 +139,6 @@ SeedRange planSeeds(const Plan& plan, const std::string& arg, const std::string&
 }
 
 Plan loadPlan(const std::string& path, const std::string& specDir) {
-  std::ifstream in(path, std::ios::binary);
   const toml::value root = parseTomlFile(path, "--plan " + path + ": cannot open file");
   const Table t(root, path, "the plan");
   t.allowOnly({"chunk_seeds", "seeds", "test_seeds", "figure"});

@@ -76,8 +76,7 @@ class SeedLoop {
         rng_(rng),
         trace_(trace),
         q_(initialQ(scenario.phases.front().env.states(), agent.qInit, rng_)),  // L1
-        exp_(expKernel()),  // B1's exp: std::exp's bits
-        memo_(kUseRecency ? 0 : scenario.phases.front().env.states(), kUseDetector ? exp_ : libmExp),
+        memo_(kUseRecency ? 0 : scenario.phases.front().env.states()),
         ahead_(kAhead ? scenario.phases.front().env.states() : 0) {
     for (const auto& ph : scenario.phases) vstar_.push_back(optimalValues(ph.env.maze(), sp_.rewards, agent.gamma));
     const int states = scenario.phases.front().env.states();
@@ -151,7 +150,7 @@ class SeedLoop {
         recency_->template addBonus<kScope>(s, row, weight, qp.data());  // X1
         if (!screened) a = screenedBoltzmann<ScreenPick::Computed>(qp.data(), t, uniform);  // B1, screened now
         if (a < 0) {
-          const BoltzmannRow w = boltzmannRowFast(qp.data(), t, exp_);
+          const BoltzmannRow w = boltzmannRowFast(qp.data(), t);
           a = chooseBoltzmannFromU(w, uniform * w.sum);                 // B1, literal
         }
       }
@@ -243,7 +242,6 @@ class SeedLoop {
   QTable q_;
   std::optional<Recency> recency_;
   std::optional<Detector> detector_;
-  ExpFn exp_;           // looked up once a seed, before memo_ takes it
   BoltzmannMemo memo_;  // B1 without the bonus: rows recur unchanged
   ScreenCache ahead_;
   ScreenScaleOf scaleOf_;

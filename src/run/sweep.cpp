@@ -1,11 +1,10 @@
 #include "run/sweep.hpp"
 
-#include <atomic>
 #include <charconv>
 #include <mutex>
-#include <thread>
 
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 
 namespace twofacets {
 
@@ -34,27 +33,20 @@ SeedRange parseSeedRange(const std::string& text, const std::string& flag) {
 
 namespace {
 
-// Runs `seedJob(i)` for i in [0, n) on `threads` threads, each index once; the only shared
-// writes are the work counter and the progress count under its lock.
+// Runs `seedJob(i)` for i in [0, n) on `threads` threads, each index once (core/parallel.hpp:
+// an exception in any thread reaches the caller); the only shared write besides the pool's is
+// the progress count under its lock.
 template <class SeedJob>
 void forEachSeed(std::uint64_t n, int threads, const ProgressFn& progress, const SeedJob& seedJob) {
-  std::atomic<std::uint64_t> next{0};
   std::uint64_t done = 0;
   std::mutex progressLock;
-  auto worker = [&] {
-    for (std::uint64_t i; (i = next.fetch_add(1)) < n;) {
-      seedJob(i);
-      if (progress) {
-        std::lock_guard lock(progressLock);  // counted under the lock: reports arrive in order
-        progress(++done, n);
-      }
+  forEachIndex(static_cast<std::size_t>(n), threads, [&](std::size_t i) {
+    seedJob(i);
+    if (progress) {
+      std::lock_guard lock(progressLock);  // counted under the lock: reports arrive in order
+      progress(++done, n);
     }
-  };
-  const auto count = static_cast<std::uint64_t>(std::max(1, threads));
-  std::vector<std::thread> pool;
-  for (std::uint64_t k = 1; k < std::min(count, n); ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
+  });
 }
 
 SeedResult runOne(const Scenario& scenario, const AgentParams& agent, std::uint64_t rootSeed, std::uint64_t seed) {

@@ -10,6 +10,12 @@
 
 #include "config/spec.hpp"
 #include "core/error.hpp"
+#include "core/folder_lock.hpp"
+#include "core/json_seal.hpp"
+#include "core/seal.hpp"
+#include "core/staged_files.hpp"
+#include "run/identity.hpp"
+#include "run/manifest_document.hpp"
 #include "run/merge.hpp"
 #include "run/output.hpp"
 
@@ -46,12 +52,48 @@ struct ResolvedPair {
   RunConfig config;
   Scenario scenario;
   std::string folder;
+  std::string params;  // runParamsSha256
 };
+
+std::string pairKey(const RunConfig& c) { return c.scenario.name + "/" + c.agent.name; }
+
+// OUT/sweep.json: the parameters of every pair of every plan swept into OUT. A sweep with other
+// settings is refused here even when it would touch none of the pairs this shard writes, so
+// that one folder never holds pairs of two settings (claims compares pairs with each other).
+void claimSweepFolder(const SweepOptions& o, const std::vector<ResolvedPair>& pairs) {
+  const std::string path = o.out + "/sweep.json";
+  const FolderLock lock = FolderLock::wait(o.out, kCommitLock, FolderLock::Mode::exclusive);
+  ordered_json record = {{"tool", "twofacets"}, {"pairs", ordered_json::object()}};
+  if (const auto existing = readFileIfPresent(path)) {
+    try {
+      record = unsealJson(*existing, path);
+      (void)record.at("pairs").items();
+    } catch (const InputError& e) {
+      throw InputError(std::string(e.what()) + "; this folder's sweep record is damaged: use another --out");
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(path + ": not a sweep record; use another --out");
+    }
+  }
+  bool changed = !fs::exists(path);
+  auto& known = record["pairs"];
+  for (const auto& p : pairs) {
+    const std::string key = pairKey(p.config);
+    if (!known.contains(key)) {
+      known[key] = p.params;
+      changed = true;
+    } else if (known[key] != p.params) {
+      throw InputError(path + ": this folder holds a sweep of " + key +
+                       " with other parameters (see its manifest.json); use another --out");
+    }
+  }
+  if (changed) writeFileAtomic(path, sealJson(record));
+}
 
 // Writes the pair's manifest unless one is there from a sweep with other settings, whose
 // chunks this sweep would otherwise mix with its own.
 void claimFolder(const Plan& plan, const SweepOptions& o, const ResolvedPair& p) {
   const std::string path = p.folder + "/manifest.json";
+  const FolderLock lock = FolderLock::wait(p.folder, kCommitLock, FolderLock::Mode::exclusive);
   const std::string fresh = sweepManifestJson(plan, o, p.config);
   if (const auto existing = readFileIfPresent(path)) {
     const std::string conflict = manifestConflict(*existing, fresh);
@@ -65,25 +107,29 @@ void claimFolder(const Plan& plan, const SweepOptions& o, const ResolvedPair& p)
 }  // namespace
 
 std::string sweepManifestJson(const Plan& plan, const SweepOptions& o, const RunConfig& config) {
-  auto j = ordered_json::parse(manifestJson(config, o.seeds, o.threads, o.argv));
+  auto j = manifestDocument(config, o.seeds, o.threads, o.argv);
   j["plan"] = {{"file", plan.file},
-               {"sha256", sha256File(plan.file)},
+               {"sha256", sha256File(plan.file, kSpecFileLimit)},
                {"chunk_seeds", plan.chunkSeeds},
                {"shard", std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count)}};
-  return j.dump(2) + "\n";
+  return sealJson(std::move(j));
 }
 
 std::string manifestConflict(const std::string& existing, const std::string& fresh) {
-  ordered_json before, now = ordered_json::parse(fresh);
+  ordered_json before, now = unsealJson(fresh, "manifest.json");
   try {
-    before = ordered_json::parse(existing);
+    before = unsealJson(existing, "manifest.json");
     if (before.at("root_seed") != now.at("root_seed")) return "root_seed differs";
     for (const char* key : {"agent_parameters", "scenario_parameters"})
       if (auto d = firstDifference(before.at(key), now.at(key)); !d.empty()) return std::string(key) + ": " + d;
     if (auto d = firstDifference(mazeHashes(before), mazeHashes(now)); !d.empty()) return "maze file " + d;
     if (before.at("plan").at("chunk_seeds") != now.at("plan").at("chunk_seeds")) return "chunk_seeds differs";
+    if (!before.contains("params_sha256") || before.at("params_sha256") != now.at("params_sha256"))
+      return "params_sha256 differs";
   } catch (const nlohmann::json::exception&) {
     return "its manifest.json is not a sweep manifest";
+  } catch (const InputError& e) {
+    return std::string(e.what()).substr(std::string_view("manifest.json: ").size());
   }
   return "";
 }
@@ -97,8 +143,20 @@ SweepSummary runSweep(const Plan& plan, const SweepOptions& o, const SweepProgre
   for (const auto& pair : pairs) {
     RunConfig config = resolveRun(o.specDir, pair.scenario, pair.agent, o.sets);
     Scenario scenario = buildScenario(config.scenario);
-    resolved.push_back({std::move(config), std::move(scenario), pairDir(o.out, pair)});
+    std::string params = runParamsSha256(config);
+    resolved.push_back({std::move(config), std::move(scenario), pairDir(o.out, pair), std::move(params)});
   }
+  std::error_code mkdirError;
+  fs::create_directories(o.out, mkdirError);
+  if (mkdirError || !fs::is_directory(o.out)) throw InputError("--out " + o.out + ": cannot create the folder");
+  // Shards of one sweep run side by side (shared); merge and run take it alone (exclusive).
+  const FolderLock sweeping = FolderLock::take(o.out, kSweepLock, FolderLock::Mode::shared,
+                                               o.out + ": a merge is writing into this folder; sweep after it has finished");
+  const std::string shardName = std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count);
+  const FolderLock shardLock = FolderLock::take(
+      o.out, "shard-" + std::to_string(o.shard.index) + "-of-" + std::to_string(o.shard.count), FolderLock::Mode::exclusive,
+      o.out + ": shard " + shardName + " of a sweep is already running into this folder");
+  claimSweepFolder(o, resolved);
   SweepSummary summary;
   summary.chunks = jobs.size();
   std::vector<bool> used(pairs.size(), false);
@@ -126,7 +184,7 @@ SweepSummary runSweep(const Plan& plan, const SweepOptions& o, const SweepProgre
     const auto& p = resolved[job.pair];
     const std::string path = p.folder + "/chunks/" + chunkFileName(job.seeds);
     if (const auto text = readFileIfPresent(path)) {
-      const ChunkSpec spec{p.config.scenario.name, p.config.agent.name, job.seeds, p.config.scenario.epochs};
+      const ChunkSpec spec{p.config.scenario.name, p.config.agent.name, job.seeds, p.config.scenario.epochs, p.params};
       const std::string problem = chunkProblem(*text, spec);
       if (problem.empty()) {
         ++summary.found;
@@ -144,7 +202,9 @@ SweepSummary runSweep(const Plan& plan, const SweepOptions& o, const SweepProgre
       state.seedsComputed = computedBefore + done;
       report();
     };
-    writeFileAtomic(path, runEpochsCsv(p.scenario, p.config.agent, p.config.rootSeed, job.seeds, o.threads, seedProgress));
+    writeFileAtomic(path, sealCsv(runEpochsCsv(p.scenario, p.config.agent, p.config.rootSeed, job.seeds, o.threads,
+                                               seedProgress),
+                                  p.params));
     ++state.chunksDone;
     ++summary.computed;
     report();

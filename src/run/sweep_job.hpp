@@ -47,6 +47,13 @@ struct SweepSummary {
   double seconds = 0;
 };
 
+// The lock every shard of a sweep holds shared and merge takes alone (core/folder_lock.hpp):
+// OUT/.twofacets-sweep.lock.
+inline constexpr const char* kSweepLock = "sweep";
+
+// Refused before anything runs: a folder that another sweep with other settings claimed
+// (OUT/sweep.json, each pair's manifest.json), the same shard running into it already, or a
+// merge writing into it.
 SweepSummary runSweep(const Plan& plan, const SweepOptions& options, const SweepProgressFn& progress = {},
                       const SweepNoticeFn& notice = {});
 

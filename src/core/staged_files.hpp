@@ -1,0 +1,39 @@
+#pragma once
+// O8 (spec/algorithms.md): several files of one folder written as one. commit() writes every
+// file into a staging folder inside FOLDER, flushed to disk, then writes the staging folder's
+// list of files (the commit point, one atomic rename), then renames each file into place. A
+// failure or a kill before the commit point leaves every old file as it was; a kill after it
+// leaves the list, and the next commit into FOLDER (any command's) finishes the renames before
+// it does anything else, so the folder ends with every new file. Commits into one folder are
+// serialised by a lock; readers take none (each file they read is whole, and the seals of
+// core/seal.hpp and the manifests' records find a folder caught between two commits).
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace twofacets {
+
+class StagedFiles {
+ public:
+  explicit StagedFiles(std::string folder) : folder_(std::move(folder)) {}
+  // A path relative to the folder ("epochs.csv", "S1/dae/epochs.csv"); its folders are created.
+  void add(std::string relativePath, std::string content);
+  // `check` runs under the folder's commit lock, after leftovers are finished and before
+  // anything is written: a last chance to refuse (it throws) on what the folder holds now.
+  void commit(const std::function<void()>& check = {});
+  const std::string& folder() const { return folder_; }
+
+ private:
+  std::string folder_;
+  std::vector<std::pair<std::string, std::string>> files_;
+};
+
+// Finishes or discards what an interrupted commit left in `folder`. The caller holds the
+// folder's commit lock (commit() does this itself).
+void finishInterruptedCommits(const std::string& folder);
+
+// The name of the lock commit() takes (core/folder_lock.hpp): FOLDER/.twofacets-commit.lock.
+inline constexpr const char* kCommitLock = "commit";
+
+}  // namespace twofacets

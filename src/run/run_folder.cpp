@@ -1,0 +1,31 @@
+#include "run/run_folder.hpp"
+
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "core/staged_files.hpp"
+
+namespace twofacets {
+namespace fs = std::filesystem;
+
+void checkRunFolder(const std::string& dir, bool replace, const std::string& flag) {
+  if (replace) return;
+  std::string held;
+  for (const char* name : {"epochs.csv", "manifest.json"}) {
+    std::error_code ec;
+    if (fs::exists(fs::path(dir) / name, ec) || ec) held += (held.empty() ? "" : " and ") + std::string(name);
+  }
+  if (!held.empty())
+    throw InputError(flag + " " + dir + ": the folder already holds results (" + held +
+                     "); pass --replace to replace them, or choose another folder");
+}
+
+void writeRunFolder(const std::string& dir, bool replace, const std::string& flag, std::string sealedEpochs,
+                    std::string manifest) {
+  StagedFiles files(dir);
+  files.add("epochs.csv", std::move(sealedEpochs));
+  files.add("manifest.json", std::move(manifest));
+  files.commit([&] { checkRunFolder(dir, replace, flag); });
+}
+
+}  // namespace twofacets

@@ -1,0 +1,15 @@
+#pragma once
+// O8 (spec/algorithms.md): what `run --out DIR` leaves in DIR: epochs.csv and manifest.json,
+// both new or both as they were (core/staged_files.hpp), never one of each.
+#include <string>
+
+namespace twofacets {
+
+// Refuses (InputError naming `flag` and the folder) a folder that already holds a run's results
+// unless `replace`; checked once before the run (so that nothing is computed in vain) and again
+// under the folder's commit lock (two runs into one new folder at once: the second is refused).
+void checkRunFolder(const std::string& dir, bool replace, const std::string& flag);
+void writeRunFolder(const std::string& dir, bool replace, const std::string& flag, std::string sealedEpochs,
+                    std::string manifest);
+
+}  // namespace twofacets

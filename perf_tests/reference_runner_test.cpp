@@ -159,30 +159,6 @@ TEST(RandomSeeds, HundredsOfSeedsAcrossPresetsAndReadingsMatchTheReference) {
   EXPECT_GE(total, 300);
 }
 
-// B1's exp for the hot loop (expKernel, which on glibc skips exp's errno wrapper) against
-// std::exp, bit for bit: on every kind of argument, on uniformly spread arguments over the
-// whole range where exp is neither 0 nor inf, on random bit patterns, and on the arguments
-// Boltzmann rows give ((q - top) / T at the temperatures the presets use).
-TEST(FastBoltzmann, ExpKernelIsStdExp) {
-  const ExpFn kernel = expKernel();
-  const auto check = [&](double x) {
-    const double a = kernel(x), b = std::exp(x);
-    return same(a, b) || (std::isnan(a) && std::isnan(b));
-  };
-  const double inf = std::numeric_limits<double>::infinity();
-  for (double x : {0.0, -0.0, inf, -inf, std::numeric_limits<double>::quiet_NaN(), 1e-320, -1e-320, 0x1p-54,
-                   -0x1p-54, 0x1p-53, 708.0, 709.78, 709.79, 710.0, -708.3, -708.4, -744.4, -745.13, -745.14, -746.0})
-    ASSERT_TRUE(check(x)) << x;
-  Rng gen = makeStream(11, "perf_tests", "exp-kernel", 0);
-  for (int n = 0; n < 1000000; ++n) {
-    ASSERT_TRUE(check(uniformIn(gen, -750.0, 712.0))) << n;
-    const double x = std::bit_cast<double>(gen());
-    ASSERT_TRUE(check(x)) << x;
-    const double t = std::array{9.0, 1.5, 2.0, 0.05, 0.3}[gen() % 5];
-    ASSERT_TRUE(check((uniformIn(gen, -3.0, 11.0) - uniformIn(gen, -3.0, 11.0)) / t)) << n;
-  }
-}
-
 // B1: the hot loop's sampler and memo against the rule's code, on rows with ties, zeros of
 // both signs, underflowing weights, infinities and extreme temperatures.
 TEST(FastBoltzmann, SameActionAndSameStreamAsSampleBoltzmann) {

@@ -31,6 +31,8 @@ int sampleBoltzmann(std::span<const double, kActions> q, double t, Rng& rng);
 // action as boltzmannWeights and sampleBoltzmann for every input, bit for bit; it only does
 // less work around the same floating-point operations (perf_tests/ checks it on random and
 // edge-case rows, and against the literal runner):
+// - every exp is std::exp on the literal code's argument, so the weights are the literal ones
+//   with whatever libm the build uses;
 // - M is found by the same comparisons as std::max_element; the weight of the first maximum is
 //   exp((M - M) / T), which is exp(0) = 1 exactly whenever (M - M) / T == 0, so that exp is
 //   skipped then (and called, as in the literal code, when it is not: an infinite M or T = 0);
@@ -40,23 +42,12 @@ int sampleBoltzmann(std::span<const double, kActions> q, double t, Rng& rng);
 //   is never negative, so "u < w" is false for a weight of 0 and subtracting that weight leaves
 //   u unchanged; the skip therefore only matters for the fallback `last`, which is taken when
 //   no action was returned (rounding, or NaN weights).
-// B1's exp for the hot loop: a function that returns exactly std::exp(x) for every x, with less
-// around it. On glibc, exp (exp@@GLIBC_2.29, math/w_exp_template.c) calls __ieee754_exp, the
-// variant its ifunc picks for the CPU, returns that value unchanged and only sets errno on
-// overflow and underflow; __exp_finite@GLIBC_2.15 is that same __ieee754_exp through the same
-// ifunc, so calling it directly gives the same bits without the wrapper's tests, its call and
-// its PLT jump (about 16 of the 50 instructions of an exp). It is taken only if it agrees with
-// std::exp on a set of check values; otherwise (or without glibc) this is std::exp itself.
-using ExpFn = double (*)(double);
-ExpFn expKernel();
-inline double libmExp(double x) { return std::exp(x); }
-
 struct BoltzmannRow {
   std::array<double, kActions> w;  // boltzmannWeights
   double sum;                      // ((w0 + w1) + w2) + w3
 };
 
-inline BoltzmannRow boltzmannRowFast(const double* q, double t, ExpFn exp = expKernel()) {
+inline BoltzmannRow boltzmannRowFast(const double* q, double t) {
   const double q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
   // Branches, not a branch-free max: at a low temperature they are predictable, and a
   // predicted branch lets the next step start before this step's exps are done.
@@ -72,20 +63,20 @@ inline BoltzmannRow boltzmannRowFast(const double* q, double t, ExpFn exp = expK
       {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
   const auto& o = kOthers[best];
   BoltzmannRow r;
-  r.w[o[0]] = exp(x[o[0]]);
-  r.w[o[1]] = exp(x[o[1]]);
-  r.w[o[2]] = exp(x[o[2]]);
+  r.w[o[0]] = std::exp(x[o[0]]);
+  r.w[o[1]] = std::exp(x[o[1]]);
+  r.w[o[2]] = std::exp(x[o[2]]);
   const double xb = x[best];
-  r.w[best] = xb == 0.0 ? 1.0 : exp(xb);
+  r.w[best] = xb == 0.0 ? 1.0 : std::exp(xb);
   r.sum = ((r.w[0] + r.w[1]) + r.w[2]) + r.w[3];
   return r;
 }
 
 // One weight, exp((q - top) / t), given the row's maximum top: the same value, with exp(0) = 1
 // taken as known.
-inline double boltzmannWeightFast(double q, double top, double t, ExpFn exp = expKernel()) {
+inline double boltzmannWeightFast(double q, double top, double t) {
   const double x = (q - top) / t;
-  return x == 0.0 ? 1.0 : exp(x);
+  return x == 0.0 ? 1.0 : std::exp(x);
 }
 
 // The literal loop of sampleBoltzmann from u = U * sum.
@@ -104,7 +95,7 @@ inline int chooseBoltzmannFromU(const BoltzmannRow& r, double u) {
 }
 
 inline int sampleBoltzmannFast(const double* q, double t, Rng& rng) {
-  const BoltzmannRow r = boltzmannRowFast(q, t, expKernel());
+  const BoltzmannRow r = boltzmannRowFast(q, t);
   return chooseBoltzmannFromU(r, uniform01(rng) * r.sum);
 }
 
@@ -198,11 +189,7 @@ inline bool boltzmannCut(const BoltzmannRow& r, BoltzmannCut& cut) {
 // again. The sum is always formed from the four weights in the same order.
 class BoltzmannMemo {
  public:
-  // `exp`: expKernel() where rows are often recomputed (DAE: T decays again after every
-  // detection); libmExp where they rarely are (plain Q at its floor), because a call through
-  // a pointer made that loop 2-8 instructions a step longer (GCC lays it out differently).
-  explicit BoltzmannMemo(int states, ExpFn exp = expKernel())
-      : entries_(static_cast<std::size_t>(states)), exp_(exp) {}
+  explicit BoltzmannMemo(int states) : entries_(static_cast<std::size_t>(states)) {}
 
   // The weights of state s's row q at temperature t.
   const BoltzmannRow& row(int s, const double* q, double t) {
@@ -270,7 +257,7 @@ class BoltzmannMemo {
       for (std::size_t a = 0; a < kActions; ++a) {  // only the changed values need their weight
         if (!sameBits(e.q[a], q[a])) {
           e.q[a] = q[a];
-          e.row.w[a] = boltzmannWeightFast(q[a], top, t, exp_);
+          e.row.w[a] = boltzmannWeightFast(q[a], top, t);
         }
       }
       e.row.sum = ((e.row.w[0] + e.row.w[1]) + e.row.w[2]) + e.row.w[3];
@@ -279,12 +266,11 @@ class BoltzmannMemo {
       e.top = top;
       e.t = t;
       e.valid = true;
-      e.row = boltzmannRowFast(q, t, exp_);
+      e.row = boltzmannRowFast(q, t);
     }
     e.cutState = CutState::NotYet;
   }
   std::vector<Entry> entries_;
-  ExpFn exp_;
 };
 
 }  // namespace twofacets

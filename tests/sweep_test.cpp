@@ -6,8 +6,15 @@
 #include <gmock/gmock.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <latch>
+#include <stdexcept>
+#include <system_error>
+#include <thread>
 
 #include "config/spec.hpp"
+#include "core/parallel.hpp"
 #include "test_util.hpp"
 
 namespace twofacets {
@@ -109,6 +116,87 @@ TEST(Sweep, P4_ProgressCountsEverySeed) {
   });
   std::sort(seen.begin(), seen.end());  // two threads may report in either order
   EXPECT_EQ(seen, (std::vector<std::uint64_t>{1, 2, 3, 4, 5}));
+}
+
+// Issue 17: an exception escaping a std::thread called std::terminate (exit 134). Here the
+// progress report of a seed run by the other thread throws; the caller's own reports are slowed
+// so that the other thread certainly runs some of the 200 seeds.
+TEST(Sweep, P4_AnExceptionInAWorkerThreadReachesTheCaller) {
+  RunConfig config = resolveRun(test::specDir(), "S1", "q_tmin2", {"epoch.count=2", "maze.change_epoch=2"});
+  const Scenario scenario = buildScenario(config.scenario);
+  const auto caller = std::this_thread::get_id();
+  const ProgressFn progress = [&](std::uint64_t, std::uint64_t) {
+    if (std::this_thread::get_id() != caller) throw std::runtime_error("from a worker thread");
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  };
+  try {
+    (void)runSeeds(scenario, config.agent, config.rootSeed, {0, 199}, 2, progress);
+    ADD_FAILURE() << "nothing was thrown";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "from a worker thread");
+  }
+}
+
+// Two tasks that each wait for the other run on two threads: index 1 is the other thread's.
+TEST(Sweep, P4_PoolRethrowsAWorkerThreadsException) {
+  std::latch bothStarted(2);
+  const auto caller = std::this_thread::get_id();
+  std::atomic<int> finished{0};
+  try {
+    forEachIndex(2, 2, [&](std::size_t) {
+      bothStarted.arrive_and_wait();
+      ++finished;
+      if (std::this_thread::get_id() != caller) throw std::logic_error("worker");
+    });
+    ADD_FAILURE() << "nothing was thrown";
+  } catch (const std::logic_error& e) {
+    EXPECT_STREQ(e.what(), "worker");
+  }
+  EXPECT_EQ(finished.load(), 2);  // the caller's task finished too before the rethrow
+}
+
+// The lowest failing index's exception, whatever the threads; no index above it starts.
+TEST(Sweep, P4_PoolStopsAtTheLowestFailingIndex) {
+  for (int threads : {1, 2, 4}) {
+    std::vector<std::atomic<bool>> ran(1000);
+    try {
+      forEachIndex(ran.size(), threads, [&](std::size_t i) {
+        ran[i] = true;
+        if (i == 10 || i == 500) throw std::runtime_error("task " + std::to_string(i));
+      });
+      ADD_FAILURE() << "nothing was thrown";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "task 10") << threads << " threads";
+    }
+    for (std::size_t i = 0; i <= 10; ++i) EXPECT_TRUE(ran[i]) << i;
+    const auto count = std::count_if(ran.begin(), ran.end(), [](const auto& r) { return r.load(); });
+    if (threads == 1) {
+      EXPECT_EQ(count, 11);
+    }
+    EXPECT_LT(count, 1000);
+  }
+}
+
+// Issue 17: `--threads 100000` aborted: the threads already started were destroyed joinable
+// (std::terminate). Thread creation fails here at the third thread (as RLIMIT_NPROC or the
+// address space would make it; tests/cli_test.sh does it for real with ulimit -v).
+TEST(Sweep, P4_ThreadsThatCannotStartAreAResourceErrorAfterTheOthersJoin) {
+  std::atomic<int> started{0};
+  std::atomic<std::size_t> tasks{0};
+  const StartThread failAtThird = [&](std::function<void()> worker) {
+    if (++started == 3) throw std::system_error(std::make_error_code(std::errc::resource_unavailable_try_again));
+    return std::thread(std::move(worker));
+  };
+  try {
+    forEachIndex(
+        100, 6, [&](std::size_t) { ++tasks; std::this_thread::sleep_for(std::chrono::milliseconds(1)); },
+        failAtThird);
+    ADD_FAILURE() << "nothing was thrown";
+  } catch (const ResourceError& e) {
+    EXPECT_THAT(e.what(), ::testing::StartsWith("cannot start 6 threads: "));
+  }
+  EXPECT_EQ(started.load(), 3);
+  EXPECT_LT(tasks.load(), 100u);  // the two started threads stopped early
 }
 
 }  // namespace

@@ -3,9 +3,13 @@
 #include "maze/maze.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <chrono>
+#include <filesystem>
 #include <string>
 
+#include "core/files.hpp"
 #include "maze/optimal.hpp"
 #include "test_util.hpp"
 
@@ -166,6 +170,30 @@ TEST(Maze, M1_LoadMazeNamesTheFile) {
   const std::string missing = dir.path() + "/missing.maze";
   const std::string msg2 = inputErrorOf([&] { (void)loadMaze(missing); });
   EXPECT_TRUE(startsWith(msg2, missing + ": ")) << msg2;
+}
+
+// Issue 17: a maze path was read to its end, whatever it was: /dev/zero never ended, a FIFO
+// waited for a writer, a 1 GB file was read whole. Each is refused at once, one line.
+TEST(Maze, M1_LoadMazeReadsOnlyASmallRegularFile) {
+  test::TempDir dir;
+  EXPECT_EQ(inputErrorOf([] { (void)loadMaze("/dev/zero"); }), "/dev/zero: not a regular file");
+  EXPECT_EQ(inputErrorOf([&] { (void)loadMaze(dir.path()); }), dir.path() + ": is a folder, expected a file");
+  const std::string fifo = dir.path() + "/fifo.maze";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(inputErrorOf([&] { (void)loadMaze(fifo); }), fifo + ": not a regular file");
+  const std::string large = dir.write("large.maze", "");
+  std::filesystem::resize_file(large, std::uint64_t{1} << 30);  // sparse: no disk is used
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(inputErrorOf([&] { (void)loadMaze(large); }),
+            large + ": 1073741824 bytes, more than the " + std::to_string(kSpecFileLimit) +
+                " allowed for this kind of file");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));  // not read
+  // A maze at the largest size allowed still loads.
+  std::string big;
+  for (int r = 0; r < kMaxMazeSide; ++r)
+    big += std::string(r == 0 ? "S" : ".") + std::string(static_cast<std::size_t>(kMaxMazeSide - 2), '.') +
+           (r == kMaxMazeSide - 1 ? "G" : ".") + "\n";
+  EXPECT_EQ(loadMaze(dir.write("big.maze", big)).rows, kMaxMazeSide);
 }
 
 TEST(Maze, M1_SpecMazes) {

@@ -244,5 +244,72 @@ TEST(Params, WholeNumberInAPresetStillTakesADecimalSet) {
   EXPECT_NO_THROW((void)resolve("S1", preset, {"temperature.floor=1.5"}));
 }
 
+// Issue 17: a preset's or scenario's name is its file's stem, and it is written unquoted into
+// epochs.csv: `--agent dir/my,agent.toml` shifted every column of its rows. Such names are
+// refused when the file is chosen (spec/algorithms.md R1 gives the allowed set).
+TEST(Params, NamesOutsideTheSafeSetAreRefused) {
+  test::TempDir dir;
+  const auto agentError = [&](const std::string& file) {
+    const std::string preset = dir.write(file, "[recency]\nenabled = true\n");
+    return resolveError({}, preset);
+  };
+  const std::string allowed = " (allowed: A-Z a-z 0-9 . _ -) (spec/algorithms.md R1)";
+  EXPECT_EQ(agentError("my,agent.toml"),
+            "--agent " + dir.path() + "/my,agent.toml: the agent preset's name 'my,agent' holds ','" + allowed);
+  EXPECT_EQ(agentError("my\"agent.toml"),
+            "--agent " + dir.path() + "/my\"agent.toml: the agent preset's name 'my\"agent' holds '\"'" + allowed);
+  EXPECT_EQ(agentError("my agent.toml"),
+            "--agent " + dir.path() + "/my agent.toml: the agent preset's name 'my agent' holds ' '" + allowed);
+  // A line break is shown escaped, never as a second line; the name is not repeated.
+  const std::string lf = agentError("my\nagent.toml");
+  EXPECT_EQ(lf, "--agent " + dir.path() + "/my\\nagent.toml: the agent preset's name holds byte 10" + allowed);
+  EXPECT_TRUE(test::oneLine(lf));
+  EXPECT_THAT(agentError("my\ragent.toml"), HasSubstr("name holds byte 13"));
+  EXPECT_THAT(agentError("caf\xc3\xa9.toml"), HasSubstr("name holds byte 195"));
+  EXPECT_THAT(agentError("-agent.toml"), HasSubstr("name '-agent' must start with a letter or a digit"));
+  EXPECT_THAT(agentError(std::string(65, 'a') + ".toml"), HasSubstr("is longer than 64 characters"));
+  const std::string scenario = dir.write("s;1.toml", "");
+  EXPECT_EQ(resolveError({}, "rbe", scenario),
+            "--scenario " + scenario + ": the scenario's name 's;1' holds ';'" + allowed);
+  // The allowed set: letters, digits, '.', '_', '-'.
+  const std::string good = dir.write("My_agent-2.0.toml", "[recency]\nenabled = true\n");
+  EXPECT_EQ(resolve("S1", good).agent.name, "My_agent-2.0");
+}
+
+// The maze column of epochs.csv is the maze file's stem: the same rule, at the key that set it.
+TEST(Params, MazeNamesOutsideTheSafeSetAreRefused) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.path() + "/mine/mazes");
+  dir.write("mine/mazes/a,b.maze", "S.G\n");
+  const std::string scenario = dir.write("mine/s.toml", "[maze]\nbefore = \"mazes/a,b.maze\"\nafter = \"\"\n");
+  EXPECT_EQ(resolveError({}, "rbe", scenario),
+            scenario + ":2:10: maze.before = mazes/a,b.maze: the maze file's name 'a,b' holds ',' (allowed: A-Z a-z 0-9 . _ -)");
+  EXPECT_THAT(resolveError({"maze.after=x/M\"2.maze"}), StartsWith("--set maze.after=x/M\"2.maze: maze.after = "));
+}
+
+TEST(Params, NameProblem) {
+  EXPECT_EQ(nameProblem("q_tmin0.05"), "");
+  EXPECT_EQ(nameProblem("S1"), "");
+  EXPECT_EQ(nameProblem("9"), "");
+  EXPECT_EQ(nameProblem(std::string(64, 'x')), "");
+  EXPECT_EQ(nameProblem(""), "name is empty");
+  EXPECT_EQ(nameProblem(".hidden"), "name '.hidden' must start with a letter or a digit");
+  EXPECT_EQ(nameProblem("_x"), "name '_x' must start with a letter or a digit");
+  EXPECT_EQ(nameProblem("a/b"), "name 'a/b' holds '/' (allowed: A-Z a-z 0-9 . _ -)");
+  EXPECT_EQ(nameProblem(std::string("a\0b", 3)), "name holds byte 0 (allowed: A-Z a-z 0-9 . _ -)");
+}
+
+// Issue 17: a root seed that does not fit was clamped to 9223372036854775807 and run.
+TEST(Params, RootSeedThatDoesNotFitIsRefused) {
+  test::TempDir dir;
+  std::filesystem::copy(specDir(), dir.path() + "/spec", std::filesystem::copy_options::recursive);
+  const std::string run = dir.write("spec/run.toml", "[run]\nroot_seed = 99999999999999999999\n");
+  EXPECT_EQ(inputErrorOf([&] { (void)resolveRun(dir.path() + "/spec", "S1", "rbe", {}); }),
+            run + ":2:13: 99999999999999999999 does not fit a whole number (from -9223372036854775808 to "
+                  "9223372036854775807)");
+  dir.write("spec/run.toml", "[run]\nroot_seed = 9223372036854775807\n");
+  EXPECT_EQ(resolveRun(dir.path() + "/spec", "S1", "rbe", {}).rootSeed, 9223372036854775807ULL);
+}
+
 }  // namespace
 }  // namespace twofacets

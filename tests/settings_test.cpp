@@ -6,8 +6,13 @@
 
 #include <gmock/gmock.h>
 
+#include <sys/stat.h>
+
+#include <filesystem>
 #include <regex>
 
+#include "config/toml_file.hpp"
+#include "core/files.hpp"
 #include "test_util.hpp"
 
 namespace twofacets {
@@ -215,6 +220,85 @@ TEST(Settings, FormatValue) {
   EXPECT_EQ(formatValue(toml::value(3)), "3");
   EXPECT_EQ(formatValue(toml::value(true)), "true");
   EXPECT_EQ(formatValue(toml::value("state")), "state");
+}
+
+// Issue 17: toml11 reads numbers with an istream and keeps its clamped result, so 1e309 was
+// 1.797e308 and 99999999999999999999 was 9223372036854775807. Each is refused where it is written.
+TEST(Settings, NumbersThatDoNotFitTheirTypeAreRefusedAtTheirPosition) {
+  test::TempDir dir;
+  const auto err = [&](const std::string& line) {
+    const std::string path = dir.write("n.toml", "[temperature]\n" + line + "\n");
+    return inputErrorOf([&] { (void)Settings::fromFile(path); });
+  };
+  const std::string path = dir.path() + "/n.toml";
+  EXPECT_EQ(err("t0 = 1e309"), path + ":2:6: 1e309 is too large for a double (at most 1.7976931348623157e308)");
+  EXPECT_EQ(err("t0 = -1e309"), path + ":2:6: -1e309 is too large for a double (at most 1.7976931348623157e308)");
+  EXPECT_EQ(err("t0 = 1.7976931348623159e308"),
+            path + ":2:6: 1.7976931348623159e308 is too large for a double (at most 1.7976931348623157e308)");
+  EXPECT_EQ(err("t0 = 1e-400"), path + ":2:6: 1e-400 is too small for a double (it would be read as 0)");
+  const std::string tooBig = " does not fit a whole number (from -9223372036854775808 to 9223372036854775807)";
+  EXPECT_EQ(err("w = 99999999999999999999"), path + ":2:5: 99999999999999999999" + tooBig);
+  EXPECT_EQ(err("w = 9223372036854775808"), path + ":2:5: 9223372036854775808" + tooBig);
+  EXPECT_EQ(err("w = -9223372036854775809"), path + ":2:5: -9223372036854775809" + tooBig);
+  EXPECT_EQ(err("w = 9_223_372_036_854_775_808"), path + ":2:5: 9_223_372_036_854_775_808" + tooBig);
+  EXPECT_EQ(err("w = 0x8000000000000000"), path + ":2:5: 0x8000000000000000" + tooBig);
+  EXPECT_EQ(err("w = 0o1000000000000000000000"), path + ":2:5: 0o1000000000000000000000" + tooBig);
+  // Inside arrays and inline tables too (plans and claims hold both): the check is the reader's.
+  const std::string nested = dir.write("nested.toml", "a = [1, 2, {b = [3, 1e400]}]\n");
+  EXPECT_THAT(inputErrorOf([&] { (void)parseTomlFile(nested, "cannot open"); }),
+              StartsWith(nested + ":1:21: 1e400 is too large for a double"));
+}
+
+TEST(Settings, NumbersAtTheEdgesOfTheirTypeAreRead) {
+  test::TempDir dir;
+  const Settings s = Settings::fromFile(dir.write(
+      "edges.toml",
+      "[n]\nmax = 9223372036854775807\nmin = -9223372036854775808\nhex = 0x7fff_ffff_ffff_ffff\nbin = 0b101\n"
+      "oct = 0o17\nplus = +5\nsep = 1_000\nbig = 1.7976931348623157e308\nsub = 4.9e-324\nneg = -2.5e-3\n"
+      "zero = 0.0\nexp = 1E3\n"));
+  EXPECT_EQ(s.integer("n.max"), 9223372036854775807LL);
+  EXPECT_EQ(s.integer("n.min"), -9223372036854775807LL - 1);
+  EXPECT_EQ(s.integer("n.hex"), 9223372036854775807LL);
+  EXPECT_EQ(s.integer("n.bin"), 5);
+  EXPECT_EQ(s.integer("n.oct"), 15);
+  EXPECT_EQ(s.integer("n.plus"), 5);
+  EXPECT_EQ(s.integer("n.sep"), 1000);
+  EXPECT_EQ(s.number("n.big"), 1.7976931348623157e308);
+  EXPECT_EQ(s.number("n.sub"), 4.9e-324);  // subnormal, but not 0
+  EXPECT_EQ(s.number("n.neg"), -2.5e-3);
+  EXPECT_EQ(s.number("n.zero"), 0.0);
+  EXPECT_EQ(s.number("n.exp"), 1000.0);
+}
+
+TEST(Settings, TrySetRefusesNumbersThatDoNotFitTheirType) {
+  test::TempDir dir;
+  Settings s = Settings::fromFile(dir.write("base.toml", kBase));
+  const auto err = [&](const std::string& key, const std::string& value) {
+    return inputErrorOf([&] { s.trySet(key, value); });
+  };
+  EXPECT_EQ(err("temperature.t0", "1e309"),
+            "--set temperature.t0=1e309: too large for a double (at most 1.7976931348623157e308)");
+  EXPECT_EQ(err("temperature.t0", "-1e309"),
+            "--set temperature.t0=-1e309: too large for a double (at most 1.7976931348623157e308)");
+  EXPECT_EQ(err("temperature.t0", "1e-400"), "--set temperature.t0=1e-400: too small for a double (it would be read as 0)");
+  EXPECT_EQ(err("detector.window", "99999999999999999999"),
+            "--set detector.window=99999999999999999999: does not fit a whole number (from -9223372036854775808 to "
+            "9223372036854775807)");
+  EXPECT_EQ(s.number("temperature.t0"), 9.0);
+}
+
+// Issue 17: spec files are read with a bound (core/files.hpp kSpecFileLimit): a folder, a FIFO
+// or a large file is refused at once, not read without end (the FIFO blocked for a writer).
+TEST(Settings, SpecFilesAreReadWithABound) {
+  test::TempDir dir;
+  EXPECT_EQ(inputErrorOf([&] { (void)Settings::fromFile(dir.path()); }), dir.path() + ": is a folder, expected a file");
+  const std::string fifo = dir.path() + "/fifo.toml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(inputErrorOf([&] { (void)Settings::fromFile(fifo); }), fifo + ": not a regular file");
+  const std::string large = dir.write("large.toml", "");
+  std::filesystem::resize_file(large, kSpecFileLimit + 1);  // sparse: no disk is used
+  EXPECT_THAT(inputErrorOf([&] { (void)Settings::fromFile(large); }),
+              StartsWith(large + ": " + std::to_string(kSpecFileLimit + 1) + " bytes, more than the "));
 }
 
 }  // namespace

@@ -2,8 +2,13 @@
 // claims code reads from epochs.csv, verdict counts, Clopper-Pearson shares, the register reader.
 #include <gtest/gtest.h>
 
+#include <gmock/gmock.h>
+
+#include <filesystem>
+
 #include "claims/epochs_table.hpp"
 #include "config/spec.hpp"
+#include "core/files.hpp"
 #include "run/output.hpp"
 #include "study/csv.hpp"
 #include "study/point.hpp"
@@ -95,7 +100,22 @@ TEST(StudyRegister, ReadsEveryEntryWithItsSwitches) {
   EXPECT_EQ(entries[5].switches, (std::vector<std::string>{"detector.test"}));
   EXPECT_EQ(entries[3].switches, (std::vector<std::string>{"recency.weight", "detector.alpha"}));
   test::TempDir dir;
-  EXPECT_FALSE(test::inputErrorOf([&] { readRegister(dir.path()); }).empty());
+  EXPECT_EQ(test::inputErrorOf([&] { readRegister(dir.path()); }),
+            dir.path() + "/ambiguities.md: cannot open the ambiguity register");
+}
+
+// Issue 17: the register is read with the spec files' bound; a folder in its place was read as
+// an empty file, a large one whole.
+TEST(StudyRegister, IsReadWithABound) {
+  test::TempDir dir;
+  const std::string path = dir.path() + "/ambiguities.md";
+  std::filesystem::create_directory(path);
+  EXPECT_EQ(test::inputErrorOf([&] { readRegister(dir.path()); }), path + ": is a folder, expected a file");
+  std::filesystem::remove(path);
+  dir.write("ambiguities.md", "## A1: x\nSwitch: `a.b`\n");
+  std::filesystem::resize_file(path, kSpecFileLimit + 1);
+  EXPECT_THAT(test::inputErrorOf([&] { readRegister(dir.path()); }),
+              ::testing::StartsWith(path + ": " + std::to_string(kSpecFileLimit + 1) + " bytes, more than the "));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "config/params.hpp"
 
+#include <filesystem>
 #include <functional>
 #include <stdexcept>
 
@@ -36,7 +37,44 @@ struct Checker {
 
 constexpr double kInf = 1e300;
 
+// The stem of a maze path set by `key`, checked as a name (it is epochs.csv's maze column).
+void checkMazeName(const Settings& s, const std::string& key, const std::string& path) {
+  if (path.empty()) return;
+  const std::string why = nameProblem(std::filesystem::path(path).stem().string());
+  if (!why.empty()) s.reject(key, "the maze file's " + why);
+}
+
 }  // namespace
+
+std::string nameProblem(std::string_view name) {
+  auto safe = [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' || c == '_' ||
+           c == '-';
+  };
+  if (name.empty()) return "name is empty";
+  std::string quoted = "name '";
+  quoted.append(name.substr(0, 64));
+  quoted += name.size() > 64 ? "...'" : "'";
+  if (name.size() > 64) return quoted + " is longer than 64 characters";
+  for (char c : name) {
+    if (safe(c)) continue;
+    const auto byte = static_cast<unsigned char>(c);
+    // A name holding a control character is not repeated: the message stays one line.
+    std::string why = byte >= 32 && byte < 127 ? quoted : std::string("name");
+    why += " holds ";
+    if (byte >= 32 && byte < 127) {
+      why += '\'';
+      why += c;
+      why += '\'';
+    } else {
+      why += "byte " + std::to_string(byte);
+    }
+    return why + " (allowed: A-Z a-z 0-9 . _ -)";
+  }
+  if (name.front() == '.' || name.front() == '_' || name.front() == '-')
+    return quoted + " must start with a letter or a digit";
+  return "";
+}
 
 AgentParams agentFromSettings(const std::string& name, const Settings& s) {
   const Checker c{s};
@@ -82,6 +120,8 @@ ScenarioParams scenarioFromSettings(const std::string& name, const Settings& s) 
   p.mazeBefore = s.path("maze.before");
   if (p.mazeBefore.empty()) s.reject("maze.before", "a scenario needs a first maze");
   p.mazeAfter = s.path("maze.after");
+  checkMazeName(s, "maze.before", p.mazeBefore);
+  checkMazeName(s, "maze.after", p.mazeAfter);
   p.epochs = c.integer("epoch.count", 1, 1000000);
   p.cap = c.integer("epoch.cap", 1, 100000000);
   p.cappedCounts = s.boolean("epoch.capped_counts");

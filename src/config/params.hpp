@@ -3,6 +3,7 @@
 // (spec/agents/base.toml, spec/scenarios/base.toml and the overlays); the code holds none of
 // the paper's constants.
 #include <string>
+#include <string_view>
 
 #include "config/settings.hpp"
 #include "detect/detector.hpp"
@@ -43,6 +44,12 @@ struct ScenarioParams {
   Rewards rewards;
   PathReading path = PathReading::Mean;
 };
+
+// A preset, scenario or maze name (the stem of its file) is written unquoted into epochs.csv,
+// used as a folder name and hashed into the streams (spec/algorithms.md R1), so it must be 1 to
+// 64 characters of A-Z a-z 0-9 '.' '_' '-', the first a letter or a digit. Returns "" for such a
+// name, else a phrase saying why not ("the name 'a,b' holds ','").
+std::string nameProblem(std::string_view name);
 
 // Read and check every key; an out-of-range value throws InputError naming its origin.
 AgentParams agentFromSettings(const std::string& name, const Settings& s);

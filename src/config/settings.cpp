@@ -72,15 +72,25 @@ bool Settings::trySet(const std::string& key, const std::string& value) {
   toml::value parsed;
   const char* first = value.data();
   const char* last = value.data() + value.size();
+  // from_chars reports text out of the type's range instead of clamping it; such a value is
+  // refused, not replaced by the nearest one.
   if (old.is_floating()) {
     double d = 0;
     auto [p, ec] = std::from_chars(first, last, d);
+    if (ec == std::errc::result_out_of_range && p == last) {
+      const bool tiny = value.find_first_of("eE") != std::string::npos &&
+                        value.find('-', value.find_first_of("eE")) != std::string::npos;
+      bad(tiny ? "too small for a double (it would be read as 0)"
+               : "too large for a double (at most 1.7976931348623157e308)");
+    }
     if (ec != std::errc() || p != last || value.empty()) bad("expected a number");
     if (!std::isfinite(d)) bad("the value must be finite");
     parsed = d;
   } else if (old.is_integer()) {
     long long n = 0;
     auto [p, ec] = std::from_chars(first, last, n);
+    if (ec == std::errc::result_out_of_range && p == last)
+      bad("does not fit a whole number (from -9223372036854775808 to 9223372036854775807)");
     if (ec != std::errc() || p != last || value.empty()) bad("expected a whole number");
     parsed = n;
   } else if (old.is_boolean()) {

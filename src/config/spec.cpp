@@ -41,7 +41,10 @@ Layered loadLayer(const std::string& folder, const std::string& arg, const std::
       throw InputError(flag + ": unknown " + what + " '" + arg + "' (known: " + known + ")");
     }
   }
-  Layered l{fs::path(file).stem().string(), Settings::fromFile(base), {base, file}};
+  const std::string name = fs::path(file).stem().string();
+  if (const std::string why = nameProblem(name); !why.empty())
+    throw InputError(flag + " " + arg + ": the " + what + "'s " + why + " (spec/algorithms.md R1)");
+  Layered l{name, Settings::fromFile(base), {base, file}};
   l.settings.overlay(Settings::fromFile(file));
   return l;
 }

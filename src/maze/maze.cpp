@@ -1,9 +1,9 @@
 #include "maze/maze.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <algorithm>
 
 #include "core/error.hpp"
+#include "core/files.hpp"
 #include "maze/optimal.hpp"
 
 namespace twofacets {
@@ -90,11 +90,10 @@ Maze parseMaze(std::string_view text, const std::string& origin) {
 }
 
 Maze loadMaze(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open maze file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseMaze(text.str(), path);
+  // Bounded: a path to /dev/zero, a FIFO, a folder or a stray large file is refused at once.
+  const auto text = readFileIfPresent(path, kSpecFileLimit);
+  if (!text) throw InputError(path + ": cannot open maze file");
+  return parseMaze(*text, path);
 }
 
 std::string showMaze(const Maze& m) {

@@ -1,16 +1,18 @@
 #include "study/register.hpp"
 
-#include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "core/error.hpp"
+#include "core/files.hpp"
 
 namespace twofacets::study {
 
 std::vector<RegisterEntry> readRegister(const std::string& specDir) {
   const std::string path = specDir + "/ambiguities.md";
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the ambiguity register");
+  const auto text = readFileIfPresent(path, kSpecFileLimit);
+  if (!text) throw InputError(path + ": cannot open the ambiguity register");
+  std::istringstream in(*text);
   const std::regex head(R"(^## (A[0-9]+): .+)");
   const std::regex sw(R"(^Switch: `([^`]+)`)");
   std::vector<RegisterEntry> out;

@@ -21,7 +21,7 @@ Action addAa(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "aa", "A-vs-A calibration: each claim's test on its first agent split into two random halves of seeds");
   addResultsFlags(cmd, *o, "Output CSV, one row per claim", true);
-  cmd->add_option("--repeats", o->repeats, "Random splits per claim")->capture_default_str();
+  addNumberOption(cmd, "--repeats", o->repeats, "Random splits per claim")->capture_default_str();
   addThreadsFlag(cmd, o->threads, threadsOver("claims"));
   return [o]() -> int {
     const ResultsInputs in = resolveResultsFlags(*o, o->repeats, "--repeats", true);

@@ -1,6 +1,8 @@
 #include "cli/common_flags.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <thread>
 
@@ -8,6 +10,7 @@
 #include "claims/root_seed.hpp"
 #include "config/spec.hpp"
 #include "core/error.hpp"
+#include "core/files.hpp"
 
 namespace twofacets::cli {
 
@@ -26,21 +29,106 @@ void addResultsFlag(CLI::App* cmd, std::string& results) {
 }
 
 void addThreadsFlag(CLI::App* cmd, int& threads, const std::string& help) {
-  cmd->add_option("--threads", threads, help)->capture_default_str();
+  addNumberOption(cmd, "--threads", threads, help)->capture_default_str();
 }
 
 std::string threadsOver(const std::string& what) {
-  return "Worker threads over " + what + " (0: all cores); results do not depend on it";
+  return "Worker threads over " + what + ", 0 to " + std::to_string(kMaxThreads) +
+         " (0: all cores); results do not depend on it";
 }
 
 int resolveThreads(int threads, const std::string& flag) {
-  if (threads < 0) throw InputError(flag + " " + std::to_string(threads) + ": must be >= 0");
-  if (threads == 0) return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads < 0 || threads > kMaxThreads)
+    throw InputError(flag + " " + std::to_string(threads) + ": must be from 0 to " + std::to_string(kMaxThreads) +
+                     " (0: all cores)");
+  if (threads == 0)
+    return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(kMaxThreads)));
   return threads;
 }
 
+namespace {
+
+// A value as a message quotes it (main.cpp escapes any control byte in it).
+std::string shown(const std::string& s) { return "'" + s.substr(0, 40) + (s.size() > 40 ? "...'" : "'"); }
+
+}  // namespace
+
+CLI::Validator wholeNumberCheck(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        long long v = 0;
+        const char* last = text.data() + text.size();
+        const auto [p, ec] = std::from_chars(text.data(), last, v);
+        const std::string range = "a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
+        if (text.empty() || p != last || (ec != std::errc() && ec != std::errc::result_out_of_range))
+          return "expected " + range + ", got " + shown(text);
+        if (ec == std::errc::result_out_of_range || v < lo || v > hi) return shown(text) + " does not fit: expected " + range;
+        text = std::to_string(v);  // no leading zeros: CLI11 would read them as octal
+        return "";
+      },
+      "");
+}
+
+CLI::Validator unsignedNumberCheck(unsigned long long hi) {
+  return CLI::Validator(
+      [hi](std::string& text) -> std::string {
+        unsigned long long v = 0;
+        const char* last = text.data() + text.size();
+        const auto [p, ec] = std::from_chars(text.data(), last, v);
+        const std::string range = "a whole number from 0 to " + std::to_string(hi);
+        // from_chars takes no sign for an unsigned type, so "-1" ends here, not as 2^64 - 1.
+        if (text.empty() || p != last || (ec != std::errc() && ec != std::errc::result_out_of_range))
+          return "expected " + range + ", got " + shown(text);
+        if (ec == std::errc::result_out_of_range || v > hi) return shown(text) + " does not fit: expected " + range;
+        text = std::to_string(v);
+        return "";
+      },
+      "");
+}
+
+CLI::Validator finiteNumberCheck() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        const char* last = text.data() + text.size();
+        const auto [p, ec] = std::from_chars(text.data(), last, v);
+        if (text.empty() || p != last || (ec != std::errc() && ec != std::errc::result_out_of_range))
+          return "expected a number, got " + shown(text);
+        if (ec == std::errc::result_out_of_range)
+          return shown(text) + " is too large or too small for a double";
+        if (!std::isfinite(v)) return "expected a finite number, got " + shown(text);
+        // Hexadecimal, which CLI11's strtold reads exactly: a decimal could round twice.
+        char buf[64];
+        const auto r = std::to_chars(buf, buf + sizeof buf, std::fabs(v), std::chars_format::hex);
+        text = std::string(std::signbit(v) ? "-0x" : "0x") + std::string(buf, r.ptr);
+        return "";
+      },
+      "");
+}
+
+CLI::Option* withNumberCheck(CLI::Option* option, const CLI::Validator& check) { return option->transform(check); }
+
+void requireResultsFit(const SeedRange& seeds, int epochs, const std::string& flag) {
+  constexpr std::uint64_t kMinRowBytes = 22;
+  const std::uint64_t maxRows = kResultsFileLimit / kMinRowBytes;
+  const std::uint64_t n = seeds.count(), e = static_cast<std::uint64_t>(std::max(epochs, 0));
+  if (e != 0 && n > maxRows / e)
+    throw InputError(flag + " " + std::to_string(seeds.first) + "-" + std::to_string(seeds.last) + ": " +
+                     std::to_string(n) + " seeds x " + std::to_string(e) + " epochs is more than the " +
+                     std::to_string(maxRows) + " rows an epochs.csv of at most " + std::to_string(kResultsFileLimit) +
+                     " bytes can hold");
+}
+
+void refuseEmptyValues(CLI::App& app) {
+  const CLI::Validator nonEmpty([](std::string& text) { return text.empty() ? "an empty value is not allowed" : ""; },
+                                "");
+  for (CLI::Option* opt : app.get_options())
+    if (opt->get_type_size_max() > 0) opt->check(nonEmpty);
+  for (CLI::App* sub : app.get_subcommands(std::function<bool(CLI::App*)>{})) refuseEmptyValues(*sub);
+}
+
 void addPowerReplicatesFlag(CLI::App* cmd, std::size_t& replicates) {
-  cmd->add_option("--power-replicates", replicates, "Simulated experiments per claim for the power estimate")
+  addNumberOption(cmd, "--power-replicates", replicates, "Simulated experiments per claim for the power estimate")
       ->capture_default_str();
 }
 

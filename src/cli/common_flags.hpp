@@ -6,9 +6,12 @@
 #include <CLI/CLI.hpp>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
+#include <type_traits>
 
 #include "claims/claim.hpp"
+#include "run/sweep.hpp"
 
 namespace twofacets::cli {
 
@@ -16,7 +19,13 @@ inline constexpr const char* kSpecHelp = "Spec folder (default: $TWOFACETS_SPEC_
 inline constexpr const char* kRootSeedSpecHelp =
     "Spec folder for run.toml's root seed (default: $TWOFACETS_SPEC_DIR or the source tree's spec/)";
 inline constexpr const char* kClaimsHelp = "Claims file (default: spec/claims.toml)";
-inline constexpr const char* kThreadsHelp = "Worker threads (0: all cores); the results do not depend on it";
+// More threads than this are refused as bad input (exit 2): more than the hardware threads of
+// the largest two-socket servers (2 x 192 cores x 2 = 768), and with 8 MiB stacks 8 GiB of
+// address space, which any 64-bit machine can map. Threads within it that still cannot be
+// created are a ResourceError (exit 1). kThreadsHelp and threadsOver say the same number.
+inline constexpr int kMaxThreads = 1024;
+inline constexpr const char* kThreadsHelp =
+    "Worker threads, 0 to 1024 (0: all cores); the results do not depend on it";
 
 // --spec; specDir is its folder, or the default one (config/spec.hpp defaultSpecDir) if empty.
 void addSpecFlag(CLI::App* cmd, std::string& spec, const char* help = kSpecHelp);
@@ -30,10 +39,48 @@ std::string claimsPath(const std::string& claimsFlag, const std::string& specDir
 void addResultsFlag(CLI::App* cmd, std::string& results);
 
 // --threads with its default shown. threadsOver(what) is the help of a command whose threads
-// share `what` ("claims", "epochs"). resolveThreads: "FLAG N: must be >= 0"; 0 means all cores.
+// share `what` ("claims", "epochs"). resolveThreads: "FLAG N: must be from 0 to 1024"; 0 means
+// all cores (at most kMaxThreads).
 void addThreadsFlag(CLI::App* cmd, int& threads, const std::string& help = kThreadsHelp);
 std::string threadsOver(const std::string& what);
 int resolveThreads(int threads, const std::string& flag);
+
+// Every numeric option is added through this. CLI11 2.1 reads numbers with strtoll / strtoull
+// in base 0 and keeps what they return: "99999999999999999999" becomes the type's maximum, "-1"
+// for an unsigned option 2^64 - 1, "010" octal 8, and 1e-400 a double 0. The check added here
+// accepts only decimal text whose value fits T (finite for a double) and hands CLI11 that value
+// in a form it reads exactly; anything else is "FLAG: ..." (exit 2). The command's own checks
+// (ranges such as "must be >= 1") come after it.
+CLI::Validator wholeNumberCheck(long long lo, long long hi);
+CLI::Validator unsignedNumberCheck(unsigned long long hi);
+CLI::Validator finiteNumberCheck();
+CLI::Option* withNumberCheck(CLI::Option* option, const CLI::Validator& check);
+template <class T>
+CLI::Option* addNumberOption(CLI::App* cmd, const std::string& name, T& value, const std::string& help) {
+  static_assert(std::is_arithmetic_v<T> && !std::is_same_v<T, bool>);
+  CLI::Validator check;
+  if constexpr (std::is_floating_point_v<T>) {
+    static_assert(std::is_same_v<T, double>);
+    check = finiteNumberCheck();
+  } else if constexpr (std::is_signed_v<T>) {
+    check = wholeNumberCheck(std::numeric_limits<T>::min(), std::numeric_limits<T>::max());
+  } else {
+    check = unsignedNumberCheck(std::numeric_limits<T>::max());
+  }
+  return withNumberCheck(cmd->add_option(name, value, help), check);
+}
+
+// A run of `seeds` x `epochs` rows must give an epochs.csv the suite can read back
+// (kResultsFileLimit of core/files.hpp, 16 GiB): a row is at least 22 bytes (eleven one-character
+// fields, ten commas, the line's end), so more than 780,903,144 rows could not possibly fit and
+// are refused before any is computed: "FLAG A-B: N seeds x M epochs ...". Below that, memory that
+// runs out ends the command with main.cpp's one line "out of memory: ..." (exit 1).
+void requireResultsFit(const SeedRange& seeds, int epochs, const std::string& flag);
+
+// An empty value never stands for a default (`--spec ''` used to mean the source tree's spec/,
+// `--aa ''` no A-vs-A table): every option of `app` and its subcommands that takes a value
+// refuses an empty one, "FLAG: an empty value is not allowed". Called once all are added.
+void refuseEmptyValues(CLI::App& app);
 
 // --power-replicates with its default shown.
 void addPowerReplicatesFlag(CLI::App* cmd, std::size_t& replicates);

@@ -22,7 +22,7 @@ Action addCurves(CLI::App& app) {
   // The bootstrap's replicates stand between --out and --spec in the help, as they always have.
   addResultsFlag(cmd, o->results);
   cmd->add_option("--out", o->out, "Output folder: <scenario>/<agent>/curves.csv")->required();
-  cmd->add_option("--replicates", o->replicates, "Bootstrap replicates")->capture_default_str();
+  addNumberOption(cmd, "--replicates", o->replicates, "Bootstrap replicates")->capture_default_str();
   addSpecFlag(cmd, o->spec, kRootSeedSpecHelp);
   addThreadsFlag(cmd, o->threads, threadsOver("epochs"));
   return [o]() -> int {

@@ -1,19 +1,47 @@
 #include <cstdio>
+#include <cstdlib>
+#include <exception>
 #include <iostream>
+#include <new>
+#include <string>
+#include <system_error>
 
 #include "cli/commands.hpp"
+#include "cli/common_flags.hpp"
 #include "core/error.hpp"
 #include "twofacets/version_info.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+// Every failure is one line on stderr: a message may quote a path or a value with a line break
+// (InputError's are escaped already, CLI11's and the others' are here).
+void report(const std::string& what) {
+  std::cerr << "twofacets: " << twofacets::detail::oneLineMessage(what) << "\n" << std::flush;
+}
+
+// What is left when an exception escapes where it must not (a destructor, a noexcept
+// function): still one line and a status, not an abort.
+[[noreturn]] void onTerminate() {
+  std::string what = "internal error: std::terminate";
+  if (const auto e = std::current_exception()) {
+    try {
+      std::rethrow_exception(e);
+    } catch (const std::exception& x) {
+      what += " after " + std::string(x.what());
+    } catch (...) {
+      what += " after an unknown exception";
+    }
+  }
+  report(what);
+  std::_Exit(1);
+}
+
+int dispatch(int argc, char** argv) {
   using namespace twofacets;
   const std::vector<std::string> args(argv, argv + argc);
   CLI::App app{"twofacets: reference implementation of Zhang & Pan (IAT 2006), RBE, DAE and RB-DAE"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(build::kVersion) + " (" + build::kGitCommit + ")");
-  std::vector<std::pair<CLI::App*, cli::Action>> actions;
-  const auto before = app.get_subcommands({});
-  (void)before;
   cli::Action run = cli::addRun(app, args);
   cli::Action maze = cli::addMaze(app);
   cli::Action calibrate = cli::addCalibrate(app);
@@ -25,6 +53,7 @@ int main(int argc, char** argv) {
   cli::Action sensitivity = cli::addSensitivity(app, args);
   cli::Action robustness = cli::addRobustness(app, args);
   cli::Action texAction = cli::addTex(app);
+  cli::refuseEmptyValues(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,25 +63,49 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::string msg = e.what();
-    std::cerr << "twofacets: " << msg.substr(0, msg.find('\n')) << " (see --help)\n";
+    const std::string msg = e.what();
+    report(msg.substr(0, msg.find('\n')) + " (see --help)");
     return 2;
   }
-  try {
-    if (app.got_subcommand("run")) return run();
-    if (app.got_subcommand("maze")) return maze();
-    if (app.got_subcommand("calibrate")) return calibrate();
-    if (app.got_subcommand("sweep")) return sweep();
-    if (app.got_subcommand("merge")) return merge();
-    if (app.got_subcommand("claims")) return claimsAction();
-    if (app.got_subcommand("aa")) return aaAction();
-    if (app.got_subcommand("curves")) return curvesAction();
-    if (app.got_subcommand("sensitivity")) return sensitivity();
-    if (app.got_subcommand("robustness")) return robustness();
-    if (app.got_subcommand("tex")) return texAction();
-  } catch (const InputError& e) {
-    std::cerr << "twofacets: " << e.what() << "\n";
-    return 2;
-  }
+  if (app.got_subcommand("run")) return run();
+  if (app.got_subcommand("maze")) return maze();
+  if (app.got_subcommand("calibrate")) return calibrate();
+  if (app.got_subcommand("sweep")) return sweep();
+  if (app.got_subcommand("merge")) return merge();
+  if (app.got_subcommand("claims")) return claimsAction();
+  if (app.got_subcommand("aa")) return aaAction();
+  if (app.got_subcommand("curves")) return curvesAction();
+  if (app.got_subcommand("sensitivity")) return sensitivity();
+  if (app.got_subcommand("robustness")) return robustness();
+  if (app.got_subcommand("tex")) return texAction();
   return 2;
+}
+
+}  // namespace
+
+// Bad input exits 2, everything else 1, each with one line saying what failed.
+int main(int argc, char** argv) {
+  std::set_terminate(onTerminate);
+  try {
+    return dispatch(argc, argv);
+  } catch (const twofacets::InputError& e) {
+    report(e.what());
+    return 2;
+  } catch (const twofacets::ResourceError& e) {
+    report(e.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    report("out of memory: the work needs more memory than this process may have (fewer seeds, epochs or threads "
+           "at once, or a larger memory limit)");
+    return 1;
+  } catch (const std::system_error& e) {
+    report(std::string("system error: ") + e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    report(std::string("internal error: ") + e.what());
+    return 1;
+  } catch (...) {
+    report("internal error: an unknown exception");
+    return 1;
+  }
 }

@@ -17,8 +17,8 @@ MazeGenerate addMazeGenerate(CLI::App* maze) {
   };
   auto f = std::make_shared<Flags>();
   auto* cmd = maze->add_subcommand("generate", "Write N generated (M1, M2, M3) triples as OUT/<k>/{M1,M2,M3}.maze");
-  cmd->add_option("--count", f->count, "Number of triples")->required();
-  cmd->add_option("--seed", f->seed, "Generator seed; triple k depends only on it and k")->required();
+  addNumberOption(cmd, "--count", f->count, "Number of triples")->required();
+  addNumberOption(cmd, "--seed", f->seed, "Generator seed; triple k depends only on it and k")->required();
   cmd->add_option("--out", f->out, "Output folder")->required();
   addSpecFlag(cmd, f->spec, "Spec folder holding mazes/generator.toml (default: $TWOFACETS_SPEC_DIR or spec/)");
   return {cmd, [f]() -> int {

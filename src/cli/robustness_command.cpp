@@ -5,6 +5,7 @@
 
 #include "claims/claims_file.hpp"
 #include "cli/commands.hpp"
+#include "cli/common_flags.hpp"
 #include "cli/study_flags.hpp"
 #include "core/error.hpp"
 #include "study/robustness.hpp"
@@ -17,16 +18,19 @@ Action addRobustness(CLI::App& app, const std::vector<std::string>& argv) {
   auto* cmd = app.add_subcommand("robustness",
                                  "Rerun the claims on generated (M1, M2, M3) triples; share of triples reproducing each claim");
   addStudyFlags(cmd, *f, "Robustness plan, e.g. reproduce/robustness.toml");
-  cmd->add_option("--triples", *triples, "Number of generated triples (default: the plan's)");
-  return [f, triples, argv]() -> int {
+  const CLI::Option* triplesFlag =
+      addNumberOption(cmd, "--triples", *triples, "Number of generated triples, >= 1 (default: the plan's)");
+  return [f, triples, triplesFlag, argv]() -> int {
+    // Given or not, not a sentinel: --triples 0 is refused, not read as the plan's count.
+    const bool given = triplesFlag->count() > 0;
+    if (given && *triples < 1) throw InputError("--triples " + std::to_string(*triples) + ": must be >= 1");
     study::StudyContext ctx = studyContext(*f, argv);
     const auto claimsFile = claims::readClaimsFile(f->claims);
     const auto scenarios = study::scenarioMazes(ctx);
     const auto plan = study::loadRobustnessPlan(f->plan, claimsFile, study::mazeStems(scenarios));
     if (f->seeds.empty()) ctx.seeds = plan.seeds;
     else ctx.seeds = planSeeds(ctx.plan, f->seeds, "--seeds");
-    if (*triples < 0) throw InputError("--triples " + std::to_string(*triples) + ": must be >= 1");
-    const std::uint64_t n = *triples == 0 ? plan.triples : static_cast<std::uint64_t>(*triples);
+    const std::uint64_t n = given ? static_cast<std::uint64_t>(*triples) : plan.triples;
     const auto generator = study::loadGeneratorSpec(ctx.specDir);
     const auto start = std::chrono::steady_clock::now();
     const auto r = study::runRobustness(ctx, plan, generator, claimsFile, n, f->out, studyReporter());

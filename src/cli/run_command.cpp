@@ -41,6 +41,7 @@ Action addRun(CLI::App& app, const std::vector<std::string>& argv) {
     const int threads = resolveThreads(o->threads, "--threads");
     const SeedRange seeds = parseSeedRange(o->seeds, "--seeds");
     const RunConfig config = resolveRun(specDir(o->spec), o->scenario, o->agent, o->sets);
+    requireResultsFit(seeds, config.scenario.epochs, "--seeds");
     const Scenario scenario = buildScenario(config.scenario);
     std::error_code ec;
     std::filesystem::create_directories(o->out, ec);

@@ -72,9 +72,10 @@ Action addSweep(CLI::App& app, const std::vector<std::string>& argv) {
   cmd->add_option("--set", o->sets, "Override a parameter for every pair, key=value; repeatable");
   addSpecFlag(cmd, o->spec);
   // For the tests: an interruption at a known point, as a kill would leave it.
-  cmd->add_option("--stop-after-chunks", o->stopAfterChunks, "")->group("");
-  return [o, argv]() -> int {
+  const CLI::Option* stopAfter = addNumberOption(cmd, "--stop-after-chunks", o->stopAfterChunks, "")->group("");
+  return [o, argv, stopAfter]() -> int {
     const int threads = resolveThreads(o->threads, "--threads");
+    if (stopAfter->count() > 0) requireAtLeastOne(o->stopAfterChunks, "--stop-after-chunks");  // 0 would be "never"
     SweepOptions s;
     s.specDir = specDir(o->spec);
     const Plan plan = loadPlan(o->plan, s.specDir);

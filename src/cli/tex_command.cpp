@@ -104,11 +104,11 @@ Action addTex(CLI::App& app) {
       if (aa) files["aa-table.tex"] = withHeader("Rows of the A-vs-A table", o->aa, t.aa);
     } else if (reg->parsed()) {
       const std::string file = o->registerFile.empty() ? spec + "/ambiguities.md" : o->registerFile;
-      const auto t = tex::registerTex(readFileText(file), file);
+      const auto t = tex::registerTex(readFileText(file, kSpecFileLimit), file);
       files["register.tex"] = withHeader("The register's size", file, t.defs);
       files["register-table.tex"] = withHeader("Rows of the register summary", file, t.table);
     } else if (prov->parsed()) {
-      tex::ProvenanceInput in{o->manifests, o->versions.empty() ? "" : readFileText(o->versions), o->command, o->date, o->values};
+      tex::ProvenanceInput in{o->manifests, o->versions.empty() ? "" : readFileText(o->versions, kSpecFileLimit), o->command, o->date, o->values};
       const auto t = tex::provenanceTex(in);
       files["provenance.tex"] = withHeader("Provenance", "the runs' manifests", t.defs);
       files["provenance-runs.tex"] = withHeader("Rows: runs", "the runs' manifests", t.runs);

@@ -48,9 +48,12 @@ std::vector<Finding> readFindings(const std::string& file) {
     const auto& w = t.as_table().count("epochs") ? t.at("epochs") : t;
     if (!w.is_array() || w.as_array().size() != 2 || !w.as_array()[0].is_integer() || !w.as_array()[1].is_integer())
       throw InputError(tomlWhere(w, file) + ": 'epochs' must be [first, last]");
-    f.first = static_cast<int>(w.as_array()[0].as_integer());
-    f.last = static_cast<int>(w.as_array()[1].as_integer());
-    if (f.first < 1 || f.last < f.first) throw InputError(tomlWhere(w, file) + ": 'epochs' must be 1 <= first <= last");
+    // Checked before the cast to int, which would wrap 4294967297 round to 1.
+    const long long first = w.as_array()[0].as_integer(), last = w.as_array()[1].as_integer();
+    if (first < 1 || last < first || last > 1'000'000)
+      throw InputError(tomlWhere(w, file) + ": 'epochs' must be 1 <= first <= last <= 1000000");
+    f.first = static_cast<int>(first);
+    f.last = static_cast<int>(last);
     if (t.as_table().count("scale")) {
       const auto& s = t.at("scale");
       f.scale = s.is_integer() ? static_cast<double>(s.as_integer()) : s.is_floating() ? s.as_floating() : 0.0;

@@ -1,6 +1,6 @@
 # twofacets::core, the library: everything the command line does is callable from here.
 add_library(twofacets_core
-  core/files.cpp core/seal.cpp core/folder_lock.cpp core/staged_files.cpp run/identity.cpp run/results_check.cpp run/run_folder.cpp
+  core/files.cpp core/seal.cpp core/folder_lock.cpp core/staged_files.cpp run/identity.cpp run/results_check.cpp run/run_folder.cpp run/verify.cpp
   maze/maze.cpp maze/optimal.cpp maze/constraints.cpp
   env/environment.cpp
   explore/boltzmann.cpp explore/recency.cpp
@@ -37,7 +37,7 @@ target_sources(twofacets PRIVATE cli/calibrate_command.cpp)
 target_sources(twofacets PRIVATE cli/sweep_command.cpp cli/merge_command.cpp)
 target_sources(twofacets PRIVATE cli/claims_command.cpp cli/aa_command.cpp cli/curves_command.cpp)
 target_sources(twofacets PRIVATE cli/sensitivity_command.cpp cli/robustness_command.cpp cli/mazes_command.cpp)
-target_sources(twofacets PRIVATE cli/tex_command.cpp)
+target_sources(twofacets PRIVATE cli/tex_command.cpp cli/verify_command.cpp)
 target_sources(twofacets PRIVATE cli/common_flags.cpp)  # the flags several commands share
 target_link_libraries(twofacets PRIVATE twofacets::core CLI11::CLI11 twofacets::warnings)
 set_target_properties(twofacets PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -8,10 +8,11 @@ twofacets_add_test(claims_test unit
   claims_file_test.cpp epochs_table_test.cpp per_seed_test.cpp verdict_test.cpp power_aa_test.cpp
   curves_test.cpp)
 target_include_directories(claims_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(claims_test PRIVATE nlohmann_json::nlohmann_json)  # the sealed fixtures
 
 add_test(NAME stats_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stats_cli_test.sh $<TARGET_FILE:twofacets>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/spec)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/spec $<TARGET_FILE:twofacets_seal_fixtures>)
 set_tests_properties(stats_cli_test PROPERTIES LABELS unit TIMEOUT 120)
 
 # src/stats against Armadillo as an independent numerical oracle (armadillo_oracle_test.cpp

@@ -4,13 +4,14 @@
 #include <gtest/gtest.h>
 
 #include "claims_test_util.hpp"
+#include "core/seal.hpp"
 #include "stats/descriptive.hpp"
 
 namespace twofacets::claims {
 namespace {
 
 TEST(Curves, PointValuesAndBands) {
-  const auto t = readEpochTable(test::dataPath("results/S1/slow/epochs.csv"), "S1", "slow");
+  const auto t = readEpochTable(test::resultsPath("S1", "slow"), "S1", "slow");
   CurveOptions o;
   o.replicates = 500;
   Rng rng = makeStream(2006, "curves", "S1/slow", 0);
@@ -32,22 +33,24 @@ TEST(Curves, PointValuesAndBands) {
   }
   // The mean's band is about +-1.96 sd / sqrt(20), sd of (0..4 each 4 times) = sqrt(2.105).
   EXPECT_NEAR(rows[0].high - rows[0].low, 2 * 1.96 * std::sqrt(40.0 / 19.0 / 20.0), 0.25);
-  const auto csv = curvesCsv(rows);
+  const auto csv = curvesCsv(rows, std::string(64, 'c'));
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "epoch,metric,stat,value,low,high");
   EXPECT_NE(csv.find("\n1,steps,mean,53,"), std::string::npos);
+  EXPECT_EQ(unsealCsv(csv, "curves.csv").seal.inputs, std::string(64, 'c'));
 }
 
 TEST(Curves, ThreadsDoNotChangeTheResult) {
-  const auto t = readEpochTable(test::dataPath("results/S1/adapt/epochs.csv"), "S1", "adapt");
+  const auto t = readEpochTable(test::resultsPath("S1", "adapt"), "S1", "adapt");
   CurveOptions one, two;
   one.replicates = two.replicates = 300;
   two.threads = 2;
   Rng a = makeStream(2006, "curves", "S1/adapt", 0), b = makeStream(2006, "curves", "S1/adapt", 0);
-  EXPECT_EQ(curvesCsv(computeCurves(t, one, a)), curvesCsv(computeCurves(t, two, b)));
+  const std::string inputs(64, 'c');
+  EXPECT_EQ(curvesCsv(computeCurves(t, one, a), inputs), curvesCsv(computeCurves(t, two, b), inputs));
 }
 
 TEST(Curves, FindsEveryResultsFile) {
-  const auto found = findResults(test::dataPath("results"));
+  const auto found = findResults(test::sealedResults());
   ASSERT_EQ(found.size(), 5u);
   EXPECT_EQ(found[0], (std::pair<std::string, std::string>{"S1", "adapt"}));
   EXPECT_EQ(found[4], (std::pair<std::string, std::string>{"S1", "slow"}));

@@ -15,7 +15,7 @@ const std::string kHeader =
     "scenario,agent,seed,epoch,maze,steps,reached_goal,estimation_error,detections,temperature,learning_rate\n";
 
 TEST(EpochTable, ReadsTheSyntheticResults) {
-  const auto t = readEpochTable(test::dataPath("results/S1/fast/epochs.csv"), "S1", "fast");
+  const auto t = readEpochTable(test::resultsPath("S1", "fast"), "S1", "fast");
   EXPECT_EQ(t.seeds.size(), 20u);
   EXPECT_EQ(t.seeds.front(), 0u);
   EXPECT_EQ(t.epochs, 4);
@@ -24,13 +24,13 @@ TEST(EpochTable, ReadsTheSyntheticResults) {
   EXPECT_EQ(t.value(Metric::estimationError, 0, 2), 50.0);
   EXPECT_EQ(t.value(Metric::capped, 0, 1), 0.0);
   EXPECT_EQ(t.sha256.size(), 64u);
-  const auto adapt = readEpochTable(test::dataPath("results/S1/adapt/epochs.csv"), "S1", "adapt");
+  const auto adapt = readEpochTable(test::resultsPath("S1", "adapt"), "S1", "adapt");
   EXPECT_EQ(adapt.value(Metric::capped, 1, 1), 1.0);  // odd seeds hit the cap in epoch 1
 }
 
 TEST(EpochTable, RowsInAnyOrder) {
-  const auto path = writeTemp("order.csv", kHeader + "S1,x,1,2,M1,7,1,0.5,0,1,1\nS1,x,0,2,M1,5,1,0.5,0,1,1\n"
-                                                     "S1,x,1,1,M1,6,1,0.5,0,1,1\nS1,x,0,1,M1,4,0,0.5,0,1,1\n");
+  const auto path = test::writeResults("order", kHeader + "S1,x,1,2,M1,7,1,0.5,0,1,1\nS1,x,0,2,M1,5,1,0.5,0,1,1\n"
+                                                           "S1,x,1,1,M1,6,1,0.5,0,1,1\nS1,x,0,1,M1,4,0,0.5,0,1,1\n");
   const auto t = readEpochTable(path, "S1", "x");
   EXPECT_EQ(t.seeds, (std::vector<std::uint64_t>{0, 1}));
   EXPECT_EQ(t.value(Metric::steps, 0, 1), 4.0);
@@ -56,18 +56,41 @@ TEST(EpochTable, BadFilesAreOneLineErrors) {
   };
   int k = 0;
   for (const auto& c : cases) {
-    const auto path = writeTemp(test::numbered("bad", k++, ".csv"), kHeader + c.body);
+    const auto path = test::writeResults(test::numbered("bad", k++, ""), kHeader + c.body);
     const auto msg = inputErrorOf([&] { readEpochTable(path, "S1", "x"); });
     EXPECT_EQ(msg.rfind(path + ":", 0), 0u) << msg;
     EXPECT_NE(msg.find(c.expected), std::string::npos) << msg;
   }
-  const auto noColumn = writeTemp("nocol.csv", "scenario,agent,seed,epoch\n");
+  const auto noColumn = test::writeResults("nocol", "scenario,agent,seed,epoch\n");
   EXPECT_NE(inputErrorOf([&] { readEpochTable(noColumn, "S1", "x"); }).find(":1: the header lacks the column 'steps'"),
             std::string::npos);
 }
 
+// O6: the rows must be what the manifest records, and the file what the manifest sealed.
+TEST(EpochTable, TheManifestBesideItMustRecordExactlyThisFile) {
+  const std::string rows = "S1,x,0,1,M1,7,1,0.5,0,1,1\nS1,x,0,2,M1,7,1,0.5,0,1,1\nS1,x,1,1,M1,7,1,0.5,0,1,1\n"
+                           "S1,x,1,2,M1,7,1,0.5,0,1,1\n";
+  EXPECT_EQ(readEpochTable(test::writeResults("ok", kHeader + rows), "S1", "x").seeds.size(), 2u);
+  const auto wider = test::writeResults("wider", kHeader + rows, {0, 2});
+  EXPECT_NE(inputErrorOf([&] { readEpochTable(wider, "S1", "x"); }).find("seeds 0-1, its manifest records 0-2"),
+            std::string::npos);
+  const auto longer = test::writeResults("longer", kHeader + rows, {0, 1}, 3);
+  EXPECT_NE(inputErrorOf([&] { readEpochTable(longer, "S1", "x"); }).find("2 epochs a seed, its manifest records 3"),
+            std::string::npos);
+  // The same content under another pair's name: the manifest says whose it is.
+  const auto other = test::writeResults("other", kHeader + rows);
+  EXPECT_NE(inputErrorOf([&] { readEpochTable(other, "S1", "y"); }).find("the manifest of S1/x, not of S1/y"),
+            std::string::npos);
+  // A manifest sealed for other bytes.
+  const auto swapped = test::writeResults("swapped", kHeader + rows);
+  std::filesystem::copy_file(test::writeResults("another", kHeader + rows.substr(0, rows.size() / 2)),
+                             swapped, std::filesystem::copy_options::overwrite_existing);
+  EXPECT_NE(inputErrorOf([&] { readEpochTable(swapped, "S1", "x"); }).find("manifest.json: does not match"),
+            std::string::npos);
+}
+
 TEST(EpochTable, MissingFileIsAnInputError) {
-  const auto msg = inputErrorOf([&] { readEpochTable(test::dataPath("results/S1/nobody/epochs.csv"), "S1", "nobody"); });
+  const auto msg = inputErrorOf([&] { readEpochTable(test::resultsPath("S1", "nobody"), "S1", "nobody"); });
   EXPECT_NE(msg.find("nobody/epochs.csv: cannot open file"), std::string::npos) << msg;
 }
 

@@ -1,12 +1,18 @@
 #!/usr/bin/env bash
 # Command-line checks of `twofacets claims`, `aa` and `curves` on the synthetic results in
 # data/: outputs exist, have the documented columns, do not depend on --threads, and bad input
-# exits 2 with one line. Usage: stats_cli_test.sh TWOFACETS_BINARY DATA_DIR SPEC_DIR
+# exits 2 with one line. Usage: stats_cli_test.sh TWOFACETS_BINARY DATA_DIR SPEC_DIR SEAL_FIXTURES
+# (SEAL_FIXTURES: the test-only tool that seals data/results as the suite writes results).
 set -euo pipefail
-bin=$1 data=$2 spec=$3
+bin=$1 plain=$2 spec=$3 seal=$4
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# The claims files from DATA_DIR, the results sealed into the temporary folder.
+data=$tmp/data
+mkdir -p "$data"
+cp "$plain"/*.toml "$data"/
+"$seal" "$plain/results" "$data/results"
 
 "$bin" claims --results "$data/results" --claims "$data/claims_verdicts.toml" --spec "$spec" \
   --out "$tmp/a/verdicts.csv" --threads 1 --power-replicates 100
@@ -17,21 +23,22 @@ cmp -s "$tmp/a/verdicts.csv" "$tmp/b/verdicts.csv" || fail "claims CSV depends o
 cmp -s "$tmp/a/verdicts.json" "$tmp/b/verdicts.json" || fail "claims JSON depends on --threads"
 [[ $(head -1 "$tmp/a/verdicts.csv") == "claim,statement,verdict,statistic,p_value,p_adjusted,effect,ci_low,ci_high,n_seeds,power" ]] \
   || fail "claims header"
-cut -d, -f1,3 "$tmp/a/verdicts.csv" | tail -n +2 | tr '\n' ' ' | grep -qx "R,reproduced N,not_reproduced I,inconclusive S,not_reproduced " \
+grep -v '^#' "$tmp/a/verdicts.csv" | cut -d, -f1,3 | tail -n +2 | tr '\n' ' ' | grep -qx "R,reproduced N,not_reproduced I,inconclusive S,not_reproduced " \
   || fail "verdicts: $(cut -d, -f1,3 "$tmp/a/verdicts.csv" | tr '\n' ' ')"
 grep -q '"claims_sha256"' "$tmp/a/verdicts.json" || fail "JSON lacks the claims file hash"
 
 "$bin" aa --results "$data/results" --claims "$data/claims_example.toml" --spec "$spec" --out "$tmp/aa.csv" --repeats 200
 [[ $(head -1 "$tmp/aa.csv") == claim,agent,test,direction,n_per_half,repeats,alpha,rejections,rejection_rate,se,bound,within_bound,cp_low,cp_high ]] \
   || fail "aa header"
-[[ $(wc -l < "$tmp/aa.csv") -eq 6 ]] || fail "aa rows"
+[[ $(wc -l < "$tmp/aa.csv") -eq 7 ]] || fail "aa rows (header, 5 claims, seal)"
 
 "$bin" curves --results "$data/results" --spec "$spec" --out "$tmp/c1" --replicates 200 --threads 1
 "$bin" curves --results "$data/results" --spec "$spec" --out "$tmp/c2" --replicates 200 --threads 2
 [[ -f $tmp/c1/S1/slow/curves.csv ]] || fail "no curves.csv"
 diff -r "$tmp/c1" "$tmp/c2" > /dev/null || fail "curves depend on --threads"
 [[ $(head -1 "$tmp/c1/S1/slow/curves.csv") == epoch,metric,stat,value,low,high ]] || fail "curves header"
-[[ $(wc -l < "$tmp/c1/S1/slow/curves.csv") -eq 25 ]] || fail "curves rows (4 epochs x 2 metrics x 3 stats + header)"
+[[ $(wc -l < "$tmp/c1/S1/slow/curves.csv") -eq 26 ]] || fail "curves rows (4 epochs x 2 metrics x 3 stats + header + seal)"
+"$bin" verify "$tmp/a" "$tmp/aa.csv" "$tmp/c1" 2> /dev/null || fail "the outputs do not verify"
 
 expect_input_error() {  # expected-substring command...
   local want=$1; shift
@@ -51,4 +58,47 @@ expect_input_error "the seed sets of" \
 expect_input_error "no <scenario>/<agent>/epochs.csv found" "$bin" curves --results "$tmp/none" --spec "$spec" --out "$tmp/c3"
 expect_input_error "cannot open the claims file" \
   "$bin" aa --results "$data/results" --claims "$tmp/none.toml" --spec "$spec" --out "$tmp/x.csv"
+# A results folder that is not what it says (spec/algorithms.md O6) is refused by every reader,
+# naming the file, and no output is written. Each case was read without a word before the seals.
+damaged() {  # NAME: a copy of the sealed results to damage
+  rm -rf "$tmp/$1" && cp -r "$data/results" "$tmp/$1"
+}
+refused_by_readers() {  # NAME PATTERN
+  local name=$1 want=$2
+  expect_input_error "$want" "$bin" claims --results "$tmp/$name" --claims "$data/claims_verdicts.toml" --spec "$spec" \
+    --out "$tmp/$name-claims.csv" --power-replicates 10
+  [[ ! -e $tmp/$name-claims.csv ]] || fail "$name: claims wrote its output"
+  expect_input_error "$want" "$bin" aa --results "$tmp/$name" --claims "$data/claims_example.toml" --spec "$spec" \
+    --out "$tmp/$name-aa.csv" --repeats 10
+  expect_input_error "$want" "$bin" curves --results "$tmp/$name" --spec "$spec" --out "$tmp/$name-curves" --replicates 10
+  [[ ! -e $tmp/$name-curves/S1 ]] || fail "$name: curves wrote a pair"
+}
+# A seed's rows deleted (and the count put right by hand): the hash finds it.
+damaged noseed
+grep -v '^S1,slow,7,' "$data/results/S1/slow/epochs.csv" >"$tmp/noseed/S1/slow/epochs.csv"
+refused_by_readers noseed "noseed/S1/slow/epochs.csv: "
+# Another pair's manifest beside an epochs.csv.
+damaged wrongmanifest
+cp "$data/results/S1/fast/manifest.json" "$tmp/wrongmanifest/S1/slow/manifest.json"
+refused_by_readers wrongmanifest "wrongmanifest/S1/slow/manifest.json: the manifest of S1/fast, not of S1/slow"
+# Another pair's epochs.csv and manifest moved in together (relabelled by copying).
+damaged moved
+cp "$data/results/S1/fast/epochs.csv" "$data/results/S1/fast/manifest.json" "$tmp/moved/S1/slow/"
+refused_by_readers moved "moved/S1/slow/manifest.json: the manifest of S1/fast"
+# The epochs.csv of another run beside this manifest.
+damaged replaced
+cp "$data/results/S1/fast2/epochs.csv" "$tmp/replaced/S1/fast/epochs.csv"
+refused_by_readers replaced "replaced/S1/fast/manifest.json: does not match"
+# No manifest.
+damaged nomanifest && rm "$tmp/nomanifest/S1/fast/manifest.json"
+refused_by_readers nomanifest "nomanifest/S1/fast/manifest.json: missing"
+# A plain CSV (not written by the suite).
+damaged plain && cp "$plain/results/S1/fast/epochs.csv" "$tmp/plain/S1/fast/epochs.csv"
+refused_by_readers plain "plain/S1/fast/epochs.csv: no seal line at the end"
+
+# The report reads the tables back with the same checks.
+cp "$tmp/a/verdicts.csv" "$tmp/edited.csv" && sed -i '2s/reproduced/not_reproduced/' "$tmp/edited.csv"
+expect_input_error "edited.csv: the content does not match its seal" \
+  "$bin" tex claims --verdicts "$tmp/edited.csv" --claims "$data/claims_verdicts.toml" --out "$tmp/gen"
+[[ ! -e $tmp/gen ]] || fail "tex wrote output from an edited table"
 echo "stats_cli_test: ok"

@@ -31,7 +31,7 @@ Evaluation evaluate(const std::string& claimsFile, int threads = 1) {
   o.rootSeed = 2006;
   o.powerReplicates = 200;
   o.threads = threads;
-  return evaluateClaims(readClaimsFile(test::dataPath(claimsFile)), test::dataPath("results"), o);
+  return evaluateClaims(readClaimsFile(test::dataPath(claimsFile)), test::sealedResults(), o);
 }
 
 TEST(Verdict, EachVerdictOnSyntheticResults) {
@@ -76,7 +76,7 @@ TEST(Verdict, CsvQuotesTheStatement) {
 
 TEST(Verdict, MissingFileIsAnInputError) {
   const auto msg = test::inputErrorOf([] { evaluate("claims_missing.toml"); });
-  EXPECT_NE(msg.find("results/S1/nobody/epochs.csv: cannot open file"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("/S1/nobody/epochs.csv: cannot open file"), std::string::npos) << msg;
   EXPECT_EQ(msg.find('\n'), std::string::npos);
 }
 

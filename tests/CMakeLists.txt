@@ -18,3 +18,12 @@ add_test(NAME cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:twofacets>
                  ${PROJECT_SOURCE_DIR}/spec)
 set_tests_properties(cli_test PROPERTIES LABELS unit TIMEOUT 120)
+# Intermediate-file integrity (spec/algorithms.md O5-O8): seals, staged commits, folder locks.
+foreach(area IN ITEMS seal staged_files)
+  twofacets_add_test(${area}_test unit ${area}_test.cpp)
+  target_link_libraries(${area}_test PRIVATE nlohmann_json::nlohmann_json)
+endforeach()
+# Test-only: hand-written results fixtures sealed as the suite writes them (fixture_results.hpp).
+add_executable(twofacets_seal_fixtures tools/seal_fixtures.cpp)
+target_link_libraries(twofacets_seal_fixtures PRIVATE twofacets::core nlohmann_json::nlohmann_json
+                      twofacets::warnings twofacets_test_support)

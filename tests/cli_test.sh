@@ -78,11 +78,13 @@ resource_error() {
 run_ok a --scenario S1 --agent rbdae --seeds 0-4
 if [ -f "$tmp/a/epochs.csv" ]; then
   lines=$(wc -l <"$tmp/a/epochs.csv")
-  [ "$lines" -eq 1001 ] || fail "epochs.csv has $lines lines, expected 1001 (header + 5 seeds x 200 epochs)"
+  [ "$lines" -eq 1002 ] || fail "epochs.csv has $lines lines, expected 1002 (header + 5 seeds x 200 epochs + seal)"
   head -n 1 "$tmp/a/epochs.csv" | grep -qx 'scenario,agent,seed,epoch,maze,steps,reached_goal,estimation_error,detections,temperature,learning_rate' ||
     fail "epochs.csv header: $(head -n 1 "$tmp/a/epochs.csv")"
   sed -n 2p "$tmp/a/epochs.csv" | grep -q '^S1,rbdae,0,1,M1,' || fail "first row: $(sed -n 2p "$tmp/a/epochs.csv")"
-  tail -n 1 "$tmp/a/epochs.csv" | grep -q '^S1,rbdae,4,200,M2,' || fail "last row: $(tail -n 1 "$tmp/a/epochs.csv")"
+  tail -n 2 "$tmp/a/epochs.csv" | head -n 1 | grep -q '^S1,rbdae,4,200,M2,' || fail "last row: $(tail -n 2 "$tmp/a/epochs.csv")"
+  tail -n 1 "$tmp/a/epochs.csv" | grep -Eq '^# twofacets-seal v1 lines=1001 inputs=[0-9a-f]{64} sha256=[0-9a-f]{64}$' ||
+    fail "seal line: $(tail -n 1 "$tmp/a/epochs.csv")"
 else
   fail "no epochs.csv"
 fi
@@ -102,7 +104,7 @@ cmp -s "$tmp/a/epochs.csv" "$tmp/t1/epochs.csv" || fail "default threads and --t
 # --set reaches the run; a nested --out folder is created.
 run_ok nested/deeper --scenario S2 --agent q_tmin2 --seeds 3 --set epoch.count=5 --set maze.change_epoch=3
 if [ -f "$tmp/nested/deeper/epochs.csv" ]; then
-  [ "$(wc -l <"$tmp/nested/deeper/epochs.csv")" -eq 6 ] || fail "--set epoch.count=5: not 5 rows"
+  [ "$(wc -l <"$tmp/nested/deeper/epochs.csv")" -eq 7 ] || fail "--set epoch.count=5: not 5 rows (and header, seal)"
   sed -n 4p "$tmp/nested/deeper/epochs.csv" | grep -q '^S2,q_tmin2,3,3,M3,' || fail "--set maze.change_epoch=3 not applied"
 else
   fail "no nested epochs.csv"

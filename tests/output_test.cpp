@@ -2,6 +2,10 @@
 // format and the atomic writes.
 #include "run/output.hpp"
 
+#include "core/json_seal.hpp"
+#include "core/seal.hpp"
+#include "run/identity.hpp"
+
 #include <gtest/gtest.h>
 
 #include <gmock/gmock.h>
@@ -87,8 +91,14 @@ TEST(Output, O2_Sha256OfKnownContent) {
 
 TEST(Output, O2_ManifestRecordsTheRun) {
   const RunConfig c = resolveRun(test::specDir(), "S1", "rbdae", {"epoch.cap=10"});
-  const std::string text = manifestJson(c, {0, 4}, 2, {"twofacets", "run", "--scenario", "S1"});
+  const std::string epochs = sealCsv(std::string(kEpochsHeader) + "\n", runParamsSha256(c));
+  const std::string text = manifestJson(c, {0, 4}, 2, {"twofacets", "run", "--scenario", "S1"}, epochs);
   const auto j = nlohmann::json::parse(text);
+  EXPECT_EQ(unsealJson(text, "manifest.json").dump(), [&] {
+    auto unsealed = nlohmann::ordered_json::parse(text);
+    unsealed.erase("seal");
+    return unsealed.dump();
+  }());
   EXPECT_EQ(j["tool"], "twofacets");
   EXPECT_EQ(j["scenario"], "S1");
   EXPECT_EQ(j["agent"], "rbdae");
@@ -112,7 +122,27 @@ TEST(Output, O2_ManifestRecordsTheRun) {
   const auto& files = j["spec_files_sha256"];
   EXPECT_EQ(files.size(), c.files.size());
   for (const auto& f : c.files) EXPECT_EQ(files[f], sha256File(f)) << f;
+  // O4, O6: the parameter hash, and the record of the epochs.csv it describes.
+  EXPECT_EQ(j["params_sha256"], runParamsSha256(c));
+  const auto& rec = j["outputs"]["epochs.csv"];
+  EXPECT_EQ(rec["lines"], 1);
+  EXPECT_EQ(rec["inputs"], runParamsSha256(c));
+  EXPECT_EQ(rec["sha256"], unsealCsv(epochs, "e").seal.sha256);
+  EXPECT_EQ(rec["seeds"]["first"], 0);
+  EXPECT_EQ(rec["seeds"]["last"], 4);
+  EXPECT_EQ(rec["epochs"], 200);
   EXPECT_EQ(text.back(), '\n');
+}
+
+// O4: the hash moves with every parameter and maze, and with nothing else.
+TEST(Output, O4_TheParameterHashFollowsTheParametersOnly) {
+  const RunConfig a = resolveRun(test::specDir(), "S1", "rbdae", {});
+  EXPECT_EQ(runParamsSha256(a), runParamsSha256(resolveRun(test::specDir(), "S1", "rbdae", {})));
+  EXPECT_NE(runParamsSha256(a), runParamsSha256(resolveRun(test::specDir(), "S1", "rbdae", {"detector.alpha=0.01"})));
+  EXPECT_NE(runParamsSha256(a), runParamsSha256(resolveRun(test::specDir(), "S1", "rbe", {})));
+  EXPECT_NE(runParamsSha256(a), runParamsSha256(resolveRun(test::specDir(), "S2", "rbdae", {})));
+  // The same value given by --set is the same experiment.
+  EXPECT_EQ(runParamsSha256(a), runParamsSha256(resolveRun(test::specDir(), "S1", "rbdae", {"temperature.t0=9"})));
 }
 
 TEST(Output, O2_WriteFileAtomicLeavesOnlyTheFile) {

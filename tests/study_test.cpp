@@ -7,8 +7,12 @@
 #include <filesystem>
 
 #include "claims/epochs_table.hpp"
+#include "claims/report.hpp"
 #include "config/spec.hpp"
 #include "core/files.hpp"
+#include "core/seal.hpp"
+#include "run/identity.hpp"
+#include "run/run_folder.hpp"
 #include "run/output.hpp"
 #include "study/csv.hpp"
 #include "study/point.hpp"
@@ -43,8 +47,10 @@ TEST(StudyPoint, InMemoryTableEqualsTheTableReadFromEpochsCsv) {
   const RunConfig c = resolveRun(test::specDir(), "S2", "rbdae", {"epoch.count=30", "maze.change_epoch=16"});
   const Scenario s = buildScenario(c.scenario);
   const auto results = runSeeds(s, c.agent, c.rootSeed, {3, 7}, 2);
-  const std::string path = dir.path() + "/epochs.csv";
-  writeFileAtomic(path, epochsCsv(s, c.agent, results));
+  const std::string path = dir.path() + "/S2/rbdae/epochs.csv";
+  std::string sealed = sealCsv(epochsCsv(s, c.agent, results), runParamsSha256(c));
+  std::string manifest = manifestJson(c, {3, 7}, 2, {"test"}, sealed);
+  writeRunFolder(dir.path() + "/S2/rbdae", false, "--out", sealed, manifest);
   const auto fromFile = claims::readEpochTable(path, "S2", "rbdae");
   const auto inMemory = epochTableOf(path, "S2", "rbdae", results);
   EXPECT_EQ(inMemory.seeds, fromFile.seeds);
@@ -52,16 +58,19 @@ TEST(StudyPoint, InMemoryTableEqualsTheTableReadFromEpochsCsv) {
   EXPECT_EQ(inMemory.steps, fromFile.steps);
   EXPECT_EQ(inMemory.reachedGoal, fromFile.reachedGoal);
   EXPECT_EQ(inMemory.estimationError, fromFile.estimationError);  // bitwise: the CSV round-trips
+  // The hash a study gives the table in memory is the file's (point.cpp).
+  EXPECT_EQ(fromFile.sha256, sha256Hex(sealed));
 }
 
 TEST(StudyPoint, ClaimRowsAreReadBackAndCounted) {
   test::TempDir dir;
   const std::string path = dir.write(
       "claims.csv",
-      "claim,statement,verdict,statistic,p_value,p_adjusted,effect,ci_low,ci_high,n_seeds,power\n"
-      "C1,\"a, \"\"quoted\"\" one\",reproduced,1,0.001,0.01,2.5,1,4,10,0.9\n"
-      "C2,b,not_reproduced,1,0.5,1,-1,-2,0,10,0.1\n"
-      "C3,c,inconclusive,1,0.2,0.4,0.5,-1,2,10,0.3\n");
+      sealCsv("claim,statement,verdict,statistic,p_value,p_adjusted,effect,ci_low,ci_high,n_seeds,power\n"
+              "C1,\"a, \"\"quoted\"\" one\",reproduced,1,0.001,0.01,2.5,1,4,10,0.9\n"
+              "C2,b,not_reproduced,1,0.5,1,-1,-2,0,10,0.1\n"
+              "C3,c,inconclusive,1,0.2,0.4,0.5,-1,2,10,0.3\n",
+              std::string(64, 'a')));
   const auto rows = readClaimRows(path);
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[0].claim, "C1");
@@ -72,8 +81,11 @@ TEST(StudyPoint, ClaimRowsAreReadBackAndCounted) {
   EXPECT_EQ(c.reproduced, 1);
   EXPECT_EQ(c.notReproduced, 1);
   EXPECT_EQ(c.inconclusive, 1);
-  const std::string bad = dir.write("bad.csv", "claim,verdict\nC1,reproduced\n");
+  const std::string bad = dir.write("bad.csv", sealCsv("claim,verdict\nC1,reproduced\n", std::string(64, 'a')));
   EXPECT_TRUE(test::startsWith(test::inputErrorOf([&] { readClaimRows(bad); }), bad + ":1:"));
+  // A point's table read back is checked like every other (O5): an unsealed one is refused.
+  const std::string plain = dir.write("plain.csv", std::string(claims::kClaimsHeader) + "\nC1,a,reproduced,1,1,1,1,1,1,1,1\n");
+  EXPECT_NE(test::inputErrorOf([&] { readClaimRows(plain); }).find("plain.csv: no seal line"), std::string::npos);
 }
 
 TEST(StudyShares, ClopperPearsonOverTriples) {

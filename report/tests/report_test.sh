@@ -59,21 +59,21 @@ check_claims() {  # CSV -> 0 iff every claim's row in the PDF shows the CSV's ve
     grep -qE "^ *$id +[0-9a-z]+ +$words( |$)" "$tmp/report.txt" || { echo "claim $id: no row with verdict '$words'" >&2; ok=1; }
   done < <(python3 - "$csv" <<'PY'
 import csv, sys
-for row in csv.DictReader(open(sys.argv[1], newline='')):
+for row in csv.DictReader(l for l in open(sys.argv[1], newline='') if not l.startswith('# twofacets-seal ')):
     print(row['claim'] + ',' + row['verdict'])
 PY
 )
   return $ok
 }
 claims=$tmp/results/claims.csv
-[ "$(python3 -c 'import csv,sys; print(sum(1 for _ in csv.DictReader(open(sys.argv[1]))))' "$claims")" -ge 20 ] \
+[ "$(python3 -c 'import csv,sys; print(sum(1 for _ in csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith("# twofacets-seal "))))' "$claims")" -ge 20 ] \
   || fail "claims.csv has fewer than 20 claims"
 check_claims "$claims" || fail "the PDF's claims table does not match $claims"
 
 # The same check must reject a CSV whose first verdict is another one.
 python3 - "$claims" "$tmp/wrong.csv" <<'PY'
 import csv, sys
-rows = list(csv.DictReader(open(sys.argv[1], newline='')))
+rows = list(csv.DictReader(l for l in open(sys.argv[1], newline='') if not l.startswith('# twofacets-seal ')))
 other = {'reproduced': 'not_reproduced', 'not_reproduced': 'inconclusive', 'inconclusive': 'reproduced'}
 rows[0]['verdict'] = other[rows[0]['verdict']]
 with open(sys.argv[2], 'w', newline='') as f:

@@ -2,6 +2,8 @@
 // to a chunk file before it trusts it (src/run/chunks.hpp).
 #include "run/chunks.hpp"
 
+#include "core/seal.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "run/output.hpp"
+#include "test_util.hpp"
 
 namespace twofacets {
 namespace {
@@ -102,17 +105,24 @@ TEST(EpochRow, ReadsTheFieldsTheChecksNeed) {
   EXPECT_FALSE(parseEpochRow("").has_value());
 }
 
-// A chunk of `seeds` with `epochs` epochs each, in the format epochsCsv writes.
-std::string chunkText(SeedRange seeds, int epochs, const std::string& agent = "dae") {
+const std::string kParams(64, 'e');
+
+// The rows of a chunk of `seeds` with `epochs` epochs each, in the format epochsCsv writes.
+std::string chunkBody(SeedRange seeds, int epochs, const std::string& agent = "dae") {
   std::string t = std::string(kEpochsHeader) + "\n";
   for (std::uint64_t s = seeds.first; s <= seeds.last; ++s)
     for (int e = 1; e <= epochs; ++e)
       t += "S1," + agent + "," + std::to_string(s) + "," + std::to_string(e) + ",M1,15,1,0.5,0,0.05,1\n";
   return t;
 }
+// The chunk file as a sweep writes it: the rows sealed with the pair's parameters (O5).
+std::string chunkText(SeedRange seeds, int epochs, const std::string& agent = "dae") {
+  return sealCsv(chunkBody(seeds, epochs, agent), kParams);
+}
 
+// Every check behind the seal is reached with a valid seal on rows that are wrong.
 TEST(ChunkProblem, AcceptsExactlyTheChunkItShouldBe) {
-  const ChunkSpec spec{"S1", "dae", {3, 5}, 4};
+  const ChunkSpec spec{"S1", "dae", {3, 5}, 4, kParams};
   EXPECT_EQ(chunkProblem(chunkText({3, 5}, 4), spec), "");
   EXPECT_NE(chunkProblem(chunkText({3, 4}, 4), spec), "");  // a seed short
   EXPECT_NE(chunkProblem(chunkText({3, 6}, 4), spec), "");  // a seed too many
@@ -121,21 +131,35 @@ TEST(ChunkProblem, AcceptsExactlyTheChunkItShouldBe) {
   EXPECT_NE(chunkProblem(chunkText({3, 5}, 5), spec), "");
   EXPECT_NE(chunkProblem(chunkText({3, 5}, 4, "rbe"), spec), "");
   EXPECT_NE(chunkProblem("", spec), "");
-  EXPECT_NE(chunkProblem(std::string(kEpochsHeader) + "\n", spec), "");
-  std::string cut = chunkText({3, 5}, 4);
-  cut.pop_back();
-  EXPECT_NE(chunkProblem(cut, spec), "");
-  std::string header = chunkText({3, 5}, 4);
+  EXPECT_NE(chunkProblem(sealCsv(std::string(kEpochsHeader) + "\n", kParams), spec), "");
+  std::string header = chunkBody({3, 5}, 4);
   header[0] = 'S';
-  EXPECT_NE(chunkProblem(header, spec), "");
+  EXPECT_NE(chunkProblem(sealCsv(header, kParams), spec), "");
   // Two rows swapped: the same rows, out of order.
-  std::string swapped = chunkText({3, 5}, 4);
+  std::string swapped = chunkBody({3, 5}, 4);
   const auto a = swapped.find("S1,dae,3,2,");
   const auto b = swapped.find("S1,dae,3,3,");
   const std::string rowA = swapped.substr(a, b - a);
   swapped.erase(a, rowA.size());
   swapped.insert(swapped.find("S1,dae,3,4,"), rowA);
-  EXPECT_NE(chunkProblem(swapped, spec), "");
+  EXPECT_NE(chunkProblem(sealCsv(swapped, kParams), spec), "");
+}
+
+// The seal: what the rows cannot show (an edit, a cut, another run's parameters).
+TEST(ChunkProblem, RefusesABrokenSealOrOtherParameters) {
+  const ChunkSpec spec{"S1", "dae", {3, 5}, 4, kParams};
+  std::string cut = chunkText({3, 5}, 4);
+  cut.pop_back();
+  EXPECT_NE(chunkProblem(cut, spec).find("cut short"), std::string::npos);
+  EXPECT_NE(chunkProblem(chunkBody({3, 5}, 4), spec).find("no seal line"), std::string::npos);
+  std::string edited = chunkText({3, 5}, 4);
+  edited[edited.find(",15,")+1] = '9';
+  EXPECT_NE(chunkProblem(edited, spec).find("does not match its seal"), std::string::npos);
+  EXPECT_NE(chunkProblem(sealCsv(chunkBody({3, 5}, 4), std::string(64, 'f')), spec).find("made from other inputs"),
+            std::string::npos);
+  const std::string msg = test::inputErrorOf([&] { (void)checkedChunkBody(edited, spec, "c/0000003-0000005.csv"); });
+  EXPECT_TRUE(test::startsWith(msg, "c/0000003-0000005.csv: ")) << msg;
+  EXPECT_EQ(checkedChunkBody(chunkText({3, 5}, 4), spec, "c"), chunkBody({3, 5}, 4));
 }
 
 }  // namespace

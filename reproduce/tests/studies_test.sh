@@ -34,23 +34,26 @@ expect_error() {
   ok "$what"
 }
 
+# The data rows of a sealed table: no header, no seal line (spec/algorithms.md O5).
+rows() { tail -n +2 "$1" | grep -v '^# twofacets-seal '; }
+
 # --- sensitivity -------------------------------------------------------------------------
 sens --out s1 --threads 2 >out.txt 2>err.txt || fail "sensitivity failed: $(tail -1 err.txt)"
 [ "$(head -1 s1/readings.csv)" = "reading,ambiguity,label,settings,reproduced,not_reproduced,inconclusive" ] ||
   fail "readings.csv header"
-ids=$(tail -n +2 s1/readings.csv | cut -d, -f1 | paste -sd' ')
+ids=$(rows s1/readings.csv | cut -d, -f1 | paste -sd' ')
 [ "$ids" = "default A2-zero A4-w0.1 A6-printed best" ] && ok "readings.csv rows: $ids" || fail "readings.csv rows: $ids"
 grep -q '^A6-printed,A6,"detector test as printed in Figure 7, with a comma, and ""quotes""",detector.test=as-printed,' \
   s1/readings.csv && ok "labels are RFC 4180 quoted" || fail "label quoting: $(grep A6 s1/readings.csv)"
 [ "$(head -1 s1/table.csv)" = "claim,default,A2-zero,A4-w0.1,A6-printed,best" ] && ok "table.csv columns" ||
   fail "table.csv header: $(head -1 s1/table.csv)"
 claims=$(grep -c '^\[\[claim\]\]' "$SPEC/claims.toml")
-[ "$(($(wc -l <s1/verdicts.csv) - 1))" -eq $((claims * 5)) ] && ok "verdicts.csv: $claims claims x 5 readings" ||
+[ "$(($(rows s1/verdicts.csv | wc -l)))" -eq $((claims * 5)) ] && ok "verdicts.csv: $claims claims x 5 readings" ||
   fail "verdicts.csv has $(wc -l <s1/verdicts.csv) lines"
 [ "$(head -1 s1/verdicts.csv)" = "claim,reading,verdict,effect,ci_low,ci_high,p_adjusted" ] || fail "verdicts.csv header"
 # The counts in readings.csv are the verdicts of table.csv (table column k, readings.csv line k).
 for col in 2 6; do
-  n=$(tail -n +2 s1/table.csv | cut -d, -f$col | grep -c '^reproduced$')
+  n=$(rows s1/table.csv | cut -d, -f$col | grep -c '^reproduced$')
   r=$(sed -n "${col}p" s1/readings.csv | awk -F, '{print $(NF-2)}')
   [ "$n" = "$r" ] || fail "column $col: table.csv has $n reproduced, readings.csv $r"
 done
@@ -87,7 +90,7 @@ done
 ok "sensitivity tables identical across --threads"
 
 # Errors.
-expect_error '^twofacets: --threads -1: must be >= 0$' "bad --threads" sens --out e1 --threads -1
+expect_error '^twofacets: --threads -1: must be from 0 to 1024' "bad --threads" sens --out e1 --threads -1
 expect_error '^twofacets: --seeds' "bad --seeds" "$BIN" sensitivity --plan "$REPRO/tests/tiny_sensitivity.toml" \
   --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out e1 --seeds 9-2
 printf '[[reading]]\nid = "A1-x"\nambiguity = "A1"\nlabel = "l"\nset = ["temperature.reset=sometimes"]\n' >bad.toml
@@ -99,13 +102,13 @@ expect_error '^twofacets: bad.toml:[0-9]+:[0-9]+: reading A1-x' "bad value in a 
 robust --out r1 >out.txt 2>err.txt || fail "robustness failed: $(tail -1 err.txt)"
 [ "$(head -1 r1/triples.csv)" = "triple,shortest_M1,shortest_M2,shortest_M3,reproduced,not_reproduced,inconclusive" ] ||
   fail "triples.csv header"
-[ "$(tail -n +2 r1/triples.csv | cut -d, -f1 | paste -sd' ')" = "0 1 paper" ] && ok "triples.csv rows" ||
+[ "$(rows r1/triples.csv | cut -d, -f1 | paste -sd' ')" = "0 1 paper" ] && ok "triples.csv rows" ||
   fail "triples.csv rows: $(cat r1/triples.csv)"
 grep -q '^paper,13,15,9,' r1/triples.csv && ok "the paper's triple has lengths 13, 15, 9" || fail "paper row"
 [ "$(head -1 r1/shares.csv)" = "claim,triples,reproduced,not_reproduced,inconclusive,share,ci_low,ci_high" ] ||
   fail "shares.csv header"
-[ "$(($(wc -l <r1/shares.csv) - 1))" -eq "$claims" ] && ok "shares.csv: one row per claim" || fail "shares.csv rows"
-awk -F, 'NR > 1 && ($2 != 2 || $3 + $4 + $5 != 2 || $7 > $6 || $6 > $8) {bad = 1} END {exit bad}' r1/shares.csv &&
+[ "$(rows r1/shares.csv | wc -l)" -eq "$claims" ] && ok "shares.csv: one row per claim" || fail "shares.csv rows"
+awk -F, 'NR > 1 && !/^#/ && ($2 != 2 || $3 + $4 + $5 != 2 || $7 > $6 || $6 > $8) {bad = 1} END {exit bad}' r1/shares.csv &&
   ok "shares add up and lie in their intervals" || fail "shares.csv inconsistent"
 for k in 0 1; do
   for m in M1 M2 M3; do "$BIN" maze check "r1/mazes/$k/$m.maze" >/dev/null || fail "r1/mazes/$k/$m.maze invalid"; done

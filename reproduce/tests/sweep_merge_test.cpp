@@ -11,6 +11,12 @@
 #include "config/spec.hpp"
 #include "core/error.hpp"
 #include "run/merge.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "core/json_seal.hpp"
+#include "core/seal.hpp"
+#include "run/identity.hpp"
 #include "run/output.hpp"
 #include "run/sweep_job.hpp"
 
@@ -54,7 +60,7 @@ class SweepMerge : public ::testing::Test {
   std::string runText(const PlanPair& pair) const {
     const RunConfig c = resolveRun(TWOFACETS_SPEC_DIR, pair.scenario, pair.agent, kShort);
     const Scenario s = buildScenario(c.scenario);
-    return epochsCsv(s, c.agent, runSeeds(s, c.agent, c.rootSeed, plan_.seeds, 2));
+    return sealCsv(epochsCsv(s, c.agent, runSeeds(s, c.agent, c.rootSeed, plan_.seeds, 2)), runParamsSha256(c));
   }
   std::string merged(const std::string& out, const PlanPair& pair) const {
     return readFile(fs::path(pairDir((root_ / out).string(), pair)) / "epochs.csv");
@@ -133,23 +139,32 @@ TEST_F(SweepMerge, AFolderSweptWithOtherSettingsIsNotReused) {
 }
 
 TEST(ManifestConflict, ComparesWhatDecidesTheResultsOnly) {
-  const std::string a = R"({"root_seed": 1, "agent_parameters": {"x": 1}, "scenario_parameters": {"y": 2},
+  // Manifests are sealed (O7); a test's text is sealed as the sweep would seal it.
+  const auto sealed = [](const std::string& text) { return sealJson(nlohmann::ordered_json::parse(text)); };
+  const std::string a = sealed(R"({"root_seed": 1, "agent_parameters": {"x": 1}, "scenario_parameters": {"y": 2},
     "spec_files_sha256": {"/s/agents/base.toml": "aa", "/s/mazes/M1.maze": "bb"}, "plan": {"chunk_seeds": 3},
-    "command": ["one"], "threads": 1})";
-  const std::string sameResults = R"({"root_seed": 1, "agent_parameters": {"x": 1}, "scenario_parameters": {"y": 2},
+    "command": ["one"], "threads": 1, "params_sha256": "p"})");
+  const std::string sameResultsText = R"({"root_seed": 1, "agent_parameters": {"x": 1}, "scenario_parameters": {"y": 2},
     "spec_files_sha256": {"/t/agents/base.toml": "cc", "/t/mazes/M1.maze": "bb"}, "plan": {"chunk_seeds": 3},
-    "command": ["two"], "threads": 8})";
-  EXPECT_EQ(manifestConflict(a, sameResults), "");
-  std::string other = sameResults;
+    "command": ["two"], "threads": 8, "params_sha256": "p"})";
+  EXPECT_EQ(manifestConflict(a, sealed(sameResultsText)), "");
+  std::string other = sameResultsText;
   other.replace(other.find("\"x\": 1"), 6, "\"x\": 2");
-  EXPECT_NE(manifestConflict(a, other).find("'x'"), std::string::npos);
-  other = sameResults;
+  EXPECT_NE(manifestConflict(a, sealed(other)).find("'x'"), std::string::npos);
+  other = sameResultsText;
   other.replace(other.find("\"bb\""), 4, "\"dd\"");
-  EXPECT_NE(manifestConflict(a, other).find("M1.maze"), std::string::npos);
-  other = sameResults;
+  EXPECT_NE(manifestConflict(a, sealed(other)).find("M1.maze"), std::string::npos);
+  other = sameResultsText;
   other.replace(other.find("\"chunk_seeds\": 3"), 16, "\"chunk_seeds\": 4");
-  EXPECT_NE(manifestConflict(a, other), "");
+  EXPECT_NE(manifestConflict(a, sealed(other)), "");
+  other = sameResultsText;
+  other.replace(other.find("\"p\""), 3, "\"q\"");
+  EXPECT_NE(manifestConflict(a, sealed(other)).find("params_sha256"), std::string::npos);
   EXPECT_NE(manifestConflict("not json", a), "");
+  // An edited manifest is not compared: its seal fails first.
+  std::string edited = a;
+  edited.replace(edited.find("\"x\": 1"), 6, "\"x\": 5");
+  EXPECT_NE(manifestConflict(edited, a).find("does not match its seal"), std::string::npos);
 }
 
 }  // namespace

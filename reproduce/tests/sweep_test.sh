@@ -2,8 +2,9 @@
 # The sweep and merge commands end to end (ctest label "reproduce"): a whole sweep, the same
 # sweep in 3 shards, one stopped after 4 chunks and one killed with SIGKILL, each resumed,
 # must leave byte-identical chunk files and merged epochs.csv, equal to what `twofacets run`
-# writes; merge must refuse (exit 2, one line naming the pair and the seed) a missing,
-# duplicated, extra or short seed.
+# writes; merge must refuse (exit 2, one line naming the pair and the seed, or the chunk whose
+# seal is broken) a missing, duplicated, extra or short seed. tests/integrity_test.sh has the
+# cases of damaged and mixed files, locks and interrupted writes.
 # Usage: sweep_test.sh TWOFACETS SPEC_DIR REPRODUCE_DIR
 set -u
 BIN=$(realpath "$1")
@@ -30,7 +31,7 @@ merge() { "$BIN" merge --spec "$SPEC" "$@"; }
 
 # Same chunk files and merged files; manifests differ (they record the command line).
 same_tree() {
-  diff -r -x manifest.json -x '*.tmp.*' "$1" "$2" >/dev/null
+  diff -r -x manifest.json -x '*.tmp.*' -x '.twofacets-*' "$1" "$2" >/dev/null
 }
 
 # expect_merge_error DIR PATTERN WHAT [merge args...]: exit status 2 and one line matching PATTERN.
@@ -100,7 +101,9 @@ if same_tree whole damaged; then ok "damaged chunk recomputed == whole sweep"; e
 
 # --- killed with SIGKILL after its first chunk, then resumed (full 200 epochs, 1 thread,
 # so the sweep is still running when the first file appears) -------------------------------
-sweep --plan "$PLAN" --out killed --threads 1 2>/dev/null &
+# The binary itself in the background: `sweep ... &` would fork a subshell for the function,
+# and kill -9 would kill that subshell and leave the sweep running.
+"$BIN" sweep --spec "$SPEC" --plan "$PLAN" --out killed --threads 1 2>/dev/null &
 pid=$!
 for _ in $(seq 1 2000); do
   [ -n "$(find killed -name '*.csv' 2>/dev/null | head -n 1)" ] && break
@@ -110,7 +113,7 @@ kill -9 "$pid" 2>/dev/null && interrupted=yes || interrupted=no
 wait "$pid" 2>/dev/null
 n=$(find killed -name '*.csv' | wc -l)
 echo "killed: interrupted=$interrupted with $n of 14 chunk files"
-sweep --plan "$PLAN" --out killed --threads 2 2>/dev/null || fail "resume after kill -9"
+sweep --plan "$PLAN" --out killed --threads 2 2>killed.txt || fail "resume after kill -9: $(cat killed.txt)"
 merge --plan "$PLAN" --out killed 2>/dev/null || fail "merge after kill -9 and resume"
 for pair in "${PAIRS[@]}"; do
   "$BIN" run --spec "$SPEC" --scenario "${pair%/*}" --agent "${pair#*/}" --seeds 0-19 --threads 2 \
@@ -124,14 +127,17 @@ C=S1/q_tmin0.05/chunks
 cp -r whole missing && rm "missing/$C/0000006-0000008.csv"
 expect_merge_error missing 'merge S1/q_tmin0\.05: seed 6 is missing' "a deleted chunk"
 
+# A chunk made by `run` is sealed with the same parameters, so merge reaches its seed checks.
 cp -r whole duplicated
-{ head -n 1 "whole/$C/0000003-0000005.csv"; grep '^S1,q_tmin0.05,4,' "whole/$C/0000003-0000005.csv"; } \
-  >"duplicated/$C/0000004-0000004.csv"
+"$BIN" run --spec "$SPEC" --scenario S1 --agent q_tmin0.05 --seeds 4-4 "${SHORT[@]}" --out seed4 || fail "run seed 4"
+cp seed4/epochs.csv "duplicated/$C/0000004-0000004.csv"
 expect_merge_error duplicated 'merge S1/q_tmin0\.05: seed 4 appears twice' "an overlapping chunk"
 
+# Rows edited by hand break the chunk's seal (spec/algorithms.md O5): merge names the file.
 cp -r whole appended
 grep '^S1,q_tmin0.05,4,' "whole/$C/0000003-0000005.csv" >>"appended/$C/0000003-0000005.csv"
-expect_merge_error appended 'merge S1/q_tmin0\.05: seed 4 appears twice' "a seed appended twice to its chunk"
+expect_merge_error appended "merge S1/q_tmin0\.05: appended/$C/0000003-0000005.csv: no seal line at the end" \
+  "a seed appended twice to its chunk"
 
 cp -r whole extra
 "$BIN" run --spec "$SPEC" --scenario S1 --agent q_tmin0.05 --seeds 20-20 "${SHORT[@]}" --out seed20 || fail "run seed 20"
@@ -142,16 +148,16 @@ expect_merge_error whole 'merge S1/q_tmin0\.05: seed 20 is missing' "a wider --s
 
 cp -r whole short
 head -n 85 "whole/$C/0000006-0000008.csv" >"short/$C/0000006-0000008.csv"
-expect_merge_error short 'merge S1/q_tmin0\.05: seed 8 has 24 of 30 epochs' "a chunk cut at a row"
+expect_merge_error short "merge S1/q_tmin0\.05: short/$C/0000006-0000008.csv: no seal line at the end" "a chunk cut at a row"
 
 cp -r whole cut
 truncate -s -3 "cut/$C/0000006-0000008.csv"
-expect_merge_error cut 'merge S1/q_tmin0\.05: seed 8 is cut short' "a chunk cut inside a row"
+expect_merge_error cut "merge S1/q_tmin0\.05: cut/$C/0000006-0000008.csv: cut short" "a chunk cut inside its seal"
 
 cp -r whole swapped
 f="swapped/$C/0000009-0000011.csv"
 { head -n 3 "$f"; sed -n 5p "$f"; sed -n 4p "$f"; tail -n +6 "$f"; } >swap.csv && mv swap.csv "$f"
-expect_merge_error swapped 'merge S1/q_tmin0\.05: seed 9 has epoch 4 after epoch 2' "epochs out of order"
+expect_merge_error swapped "merge S1/q_tmin0\.05: $f: the content does not match its seal" "epochs out of order"
 
 cp -r whole stray && touch "stray/$C/notes.txt"
 expect_merge_error stray 'merge S1/q_tmin0\.05: .*notes\.txt is not a chunk file' "a stray file"
@@ -160,6 +166,7 @@ merge --plan "$PLAN" --out tmpfile 2>/dev/null && ok "a left-over temporary file
   || fail "merge fails on a left-over temporary file"
 
 expect_merge_error nothing 'merge S1/q_tmin0\.05: no .*manifest\.json' "a folder the sweep never ran"
+mkdir -p empty && expect_merge_error empty 'merge S1/q_tmin0\.05: no .*manifest\.json' "an empty folder"
 
 # --- a folder swept with other settings is not reused -------------------------------------
 sweep --plan "$PLAN" --out whole --set epoch.count=30 --set maze.change_epoch=17 2>err.txt

@@ -1,5 +1,7 @@
 #include "claims/curves.hpp"
 
+#include "core/seal.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <numeric>
@@ -46,24 +48,26 @@ std::vector<CurveRow> computeCurves(const EpochTable& table, const CurveOptions&
   return rows;
 }
 
-std::string curvesCsv(const std::vector<CurveRow>& rows) {
+std::string curvesCsv(const std::vector<CurveRow>& rows, const std::string& inputs) {
   std::string out = std::string(kCurvesHeader) + "\n";
   for (const auto& r : rows) {
     out += std::to_string(r.epoch) + "," + metricName(r.metric) + "," + r.stat + ",";
     out += formatDouble(r.value) + "," + formatDouble(r.low) + "," + formatDouble(r.high) + "\n";
   }
-  return out;
+  return sealCsv(std::move(out), inputs);
 }
 
 std::vector<std::pair<std::string, std::string>> findResults(const std::string& dir) {
   namespace fs = std::filesystem;
   std::vector<std::pair<std::string, std::string>> out;
   std::error_code ec;
+  // Names that start with '.' are the suite's own (locks, an interrupted write's staging folder).
+  auto hidden = [](const fs::path& p) { return p.filename().string().rfind('.', 0) == 0; };
   for (const auto& s : fs::directory_iterator(dir, ec)) {
-    if (!s.is_directory()) continue;
+    if (!s.is_directory() || hidden(s.path())) continue;
     std::error_code ec2;
     for (const auto& a : fs::directory_iterator(s.path(), ec2))
-      if (a.is_directory() && fs::is_regular_file(a.path() / "epochs.csv"))
+      if (a.is_directory() && !hidden(a.path()) && fs::is_regular_file(a.path() / "epochs.csv"))
         out.emplace_back(s.path().filename().string(), a.path().filename().string());
   }
   std::sort(out.begin(), out.end());

@@ -33,7 +33,8 @@ struct CurveOptions {
 std::vector<CurveRow> computeCurves(const EpochTable& table, const CurveOptions& options, Rng& rng);
 
 inline constexpr const char* kCurvesHeader = "epoch,metric,stat,value,low,high";
-std::string curvesCsv(const std::vector<CurveRow>& rows);
+// Sealed with `inputs` (core/seal.hpp): the file as written.
+std::string curvesCsv(const std::vector<CurveRow>& rows, const std::string& inputs);
 
 // Every (scenario, agent) with a DIR/<scenario>/<agent>/epochs.csv, sorted by name.
 std::vector<std::pair<std::string, std::string>> findResults(const std::string& dir);

@@ -1,5 +1,8 @@
 #include "claims/report.hpp"
 
+#include "core/json_seal.hpp"
+#include "core/seal.hpp"
+
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -99,7 +102,15 @@ std::string claimsCsv(const Evaluation& ev) {
     out += number(r.effect) + "," + number(r.ci.low) + "," + number(r.ci.high) + ",";
     out += std::to_string(r.groups[0].values.size()) + "," + number(r.power.power) + "\n";
   }
-  return out;
+  return sealCsv(std::move(out), evaluationInputs(ev));
+}
+
+std::string evaluationInputs(const Evaluation& ev) {
+  InputsHash h;
+  h.add("format", "twofacets claims v1").add("claims_sha256", ev.file.sha256);
+  h.add("root_seed", std::to_string(ev.options.rootSeed)).add("power_replicates", std::to_string(ev.options.powerReplicates));
+  for (const auto& [path, sha] : ev.inputHashes) h.add("epochs_sha256", sha);
+  return h.hex();
 }
 
 std::string claimsJson(const Evaluation& ev) {
@@ -193,10 +204,11 @@ std::string claimsJson(const Evaluation& ev) {
     list.push_back(x);
   }
   j["claims"] = list;
-  return j.dump(2) + "\n";
+  j["inputs_sha256"] = evaluationInputs(ev);
+  return sealJson(std::move(j));
 }
 
-std::string aaCsv(const std::vector<AaRow>& rows, double alpha) {
+std::string aaCsv(const std::vector<AaRow>& rows, double alpha, const std::string& inputs) {
   std::string out = std::string(kAaHeader) + "\n";
   for (const auto& r : rows) {
     const auto& o = r.outcome;
@@ -205,7 +217,7 @@ std::string aaCsv(const std::vector<AaRow>& rows, double alpha) {
     out += std::to_string(o.rejections) + "," + number(o.rate) + "," + number(o.se) + "," + number(o.bound) + ",";
     out += std::string(o.withinBound ? "true" : "false") + "," + number(o.exact.low) + "," + number(o.exact.high) + "\n";
   }
-  return out;
+  return sealCsv(std::move(out), inputs);
 }
 
 }  // namespace twofacets::claims

@@ -13,8 +13,12 @@ namespace twofacets::claims {
 
 inline constexpr const char* kClaimsHeader =
     "claim,statement,verdict,statistic,p_value,p_adjusted,effect,ci_low,ci_high,n_seeds,power";
+// Both sealed (core/seal.hpp, core/json_seal.hpp) with evaluationInputs: the files as written.
 std::string claimsCsv(const Evaluation& ev);
 std::string claimsJson(const Evaluation& ev);
+// The hash of what the verdicts rest on: the claims file, the root seed, the power replicates and
+// the SHA-256 of every epochs.csv read (by content, not by path).
+std::string evaluationInputs(const Evaluation& ev);
 
 struct AaRow {
   const Claim* claim;
@@ -24,7 +28,8 @@ struct AaRow {
 inline constexpr const char* kAaHeader =
     "claim,agent,test,direction,n_per_half,repeats,alpha,rejections,rejection_rate,se,bound,within_bound,"
     "cp_low,cp_high";
-std::string aaCsv(const std::vector<AaRow>& rows, double alpha);
+// Sealed with `inputs` (aa_command.cpp: the claims file, root seed, repeats and epochs.csv hashes).
+std::string aaCsv(const std::vector<AaRow>& rows, double alpha, const std::string& inputs);
 
 // "x.csv" -> "x.json"; any other name gets ".json" appended.
 std::string sidecarPath(const std::string& csvPath);

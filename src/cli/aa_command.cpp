@@ -4,6 +4,7 @@
 #include "claims/parallel.hpp"
 #include "claims/report.hpp"
 #include "cli/commands.hpp"
+#include "core/seal.hpp"
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
 #include "run/output.hpp"
@@ -44,8 +45,12 @@ Action addAa(CLI::App& app) {
       Rng rng = makeStream(root, "aa", rows[i].claim->id, 0);
       rows[i].outcome = claims::aaCheck(*rows[i].claim, samples[i], file.family.alpha, o->repeats, rng);
     });
+    InputsHash inputs;
+    inputs.add("format", "twofacets aa v1").add("claims_sha256", file.sha256).add("root_seed", std::to_string(root));
+    inputs.add("repeats", std::to_string(o->repeats));
+    for (const auto& [path, sha] : cache.hashes()) inputs.add("epochs_sha256", sha);
     createParentFolder(o->out, "--out");
-    writeFileAtomic(o->out, claims::aaCsv(rows, file.family.alpha));
+    writeFileAtomic(o->out, claims::aaCsv(rows, file.family.alpha, inputs.hex()));
     return 0;
   };
 }

@@ -3,6 +3,7 @@
 #include "claims/report.hpp"
 #include "cli/commands.hpp"
 #include "cli/common_flags.hpp"
+#include "core/staged_files.hpp"
 #include "run/output.hpp"
 
 namespace twofacets::cli {
@@ -27,8 +28,7 @@ Action addClaims(CLI::App& app) {
     options.threads = in.threads;
     const auto ev = claims::evaluateClaims(in.claims, o->results, options);
     createParentFolder(o->out, "--out");
-    writeFileAtomic(claims::sidecarPath(o->out), claims::claimsJson(ev));
-    writeFileAtomic(o->out, claims::claimsCsv(ev));
+    writeFilesTogether( {{o->out, claims::claimsCsv(ev)}, {claims::sidecarPath(o->out), claims::claimsJson(ev)}});
     return 0;
   };
 }

@@ -28,6 +28,8 @@ struct MazeGenerate {
 MazeGenerate addMazeGenerate(CLI::App* maze);
 // The report's generated LaTeX (tex_command.cpp; issue 5).
 Action addTex(CLI::App& app);
+// `verify`: the seals of results files and folders (verify_command.cpp).
+Action addVerify(CLI::App& app);
 // The flags several commands share are in common_flags.hpp.
 
 }  // namespace twofacets::cli

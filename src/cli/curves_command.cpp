@@ -3,6 +3,8 @@
 
 #include "claims/curves.hpp"
 #include "cli/commands.hpp"
+#include "core/seal.hpp"
+#include "core/staged_files.hpp"
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
 #include "run/output.hpp"
@@ -34,17 +36,19 @@ Action addCurves(CLI::App& app) {
     claims::CurveOptions options;
     options.replicates = o->replicates;
     options.threads = threads;
+    // Every pair's curves.csv, or (when one pair fails) none of them.
+    StagedFiles staged(o->out);
     for (const auto& [scenario, agent] : found) {
       const auto table = claims::readEpochTable(claims::epochsPath(o->results, scenario, agent), scenario, agent);
       // Stream: makeStream(root, "curves", "<scenario>/<agent>", 0).
       Rng rng = makeStream(root, "curves", scenario + "/" + agent, 0);
       const auto rows = claims::computeCurves(table, options, rng);
-      const std::string folder = o->out + "/" + scenario + "/" + agent;
-      std::error_code ec;
-      std::filesystem::create_directories(folder, ec);
-      if (ec || !std::filesystem::is_directory(folder)) throw InputError("--out " + o->out + ": cannot create " + folder);
-      writeFileAtomic(folder + "/curves.csv", claims::curvesCsv(rows));
+      InputsHash inputs;
+      inputs.add("format", "twofacets curves v1").add("epochs_sha256", table.sha256);
+      inputs.add("root_seed", std::to_string(root)).add("replicates", std::to_string(o->replicates));
+      staged.add(scenario + "/" + agent + "/curves.csv", claims::curvesCsv(rows, inputs.hex()));
     }
+    staged.commit();
     return 0;
   };
 }

@@ -53,6 +53,7 @@ int dispatch(int argc, char** argv) {
   cli::Action sensitivity = cli::addSensitivity(app, args);
   cli::Action robustness = cli::addRobustness(app, args);
   cli::Action texAction = cli::addTex(app);
+  cli::Action verifyAction = cli::addVerify(app);
   cli::refuseEmptyValues(app);
   try {
     app.parse(argc, argv);
@@ -78,6 +79,7 @@ int dispatch(int argc, char** argv) {
   if (app.got_subcommand("sensitivity")) return sensitivity();
   if (app.got_subcommand("robustness")) return robustness();
   if (app.got_subcommand("tex")) return texAction();
+  if (app.got_subcommand("verify")) return verifyAction();
   return 2;
 }
 

@@ -6,6 +6,9 @@
 
 #include "claims/claims_file.hpp"
 #include "cli/commands.hpp"
+#include "core/files.hpp"
+#include "core/seal.hpp"
+#include "core/staged_files.hpp"
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
 #include "run/output.hpp"
@@ -28,14 +31,11 @@ struct TexOptions {
   std::vector<std::string> manifests, values;
 };
 
+// Every file of the command, or none (core/staged_files.hpp).
 void writeAll(const std::string& out, const tex::Files& files) {
-  for (const auto& [name, content] : files) {
-    const auto folder = std::filesystem::path(out + "/" + name).parent_path();
-    std::error_code ec;
-    std::filesystem::create_directories(folder, ec);
-    if (ec || !std::filesystem::is_directory(folder)) throw InputError(std::string("--out ") + out + ": cannot create " + folder.string());
-  }
-  for (const auto& [name, content] : files) writeFileAtomic(out + "/" + name, content);
+  StagedFiles staged(out);
+  for (const auto& [name, content] : files) staged.add(name, content);
+  staged.commit();
 }
 
 std::string withHeader(const std::string& what, const std::string& inputs, const std::string& body) {
@@ -122,7 +122,11 @@ Action addTex(CLI::App& app) {
                                          tex::readCsvTable(o->study + "/table.csv"));
       files["sensitivity.tex"] = withHeader("Sensitivity study", o->study, t.defs);
       files["sensitivity-table.tex"] = withHeader("Rows: readings", o->study + "/readings.csv", t.table);
-      files["fig/sensitivity.csv"] = t.heatmap;
+      // gnuplot reads it; the Makefile verifies it first, like every table the figures read.
+      InputsHash inputs;
+      inputs.add("format", "twofacets tex sensitivity v1");
+      for (const char* table : {"/readings.csv", "/table.csv"}) inputs.add("table_sha256", sha256File(o->study + table));
+      files["fig/sensitivity.csv"] = sealCsv(t.heatmap, inputs.hex());
     } else if (rob->parsed()) {
       files["robustness.tex"] =
           withHeader("Robustness study", o->study, tex::robustnessTex(tex::readCsvTable(o->study + "/shares.csv")));

@@ -102,4 +102,15 @@ void StagedFiles::commit(const std::function<void()>& check) {
   fs::remove_all(staging, ec);
 }
 
+void writeFilesTogether(const std::vector<std::pair<std::string, std::string>>& files) {
+  if (files.empty()) return;
+  const fs::path folder = fs::path(files.front().first).parent_path();
+  StagedFiles staged(folder.empty() ? "." : folder.string());
+  for (const auto& [path, content] : files) {
+    if (fs::path(path).parent_path() != folder) throw std::logic_error("writeFilesTogether: files of several folders");
+    staged.add(fs::path(path).filename().string(), content);
+  }
+  staged.commit();
+}
+
 }  // namespace twofacets

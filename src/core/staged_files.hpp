@@ -29,6 +29,9 @@ class StagedFiles {
   std::vector<std::pair<std::string, std::string>> files_;
 };
 
+// Files of one folder (paths with the same parent folder) written as one: a StagedFiles commit.
+void writeFilesTogether(const std::vector<std::pair<std::string, std::string>>& pathsAndContents);
+
 // Finishes or discards what an interrupted commit left in `folder`. The caller holds the
 // folder's commit lock (commit() does this itself).
 void finishInterruptedCommits(const std::string& folder);

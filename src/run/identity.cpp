@@ -1,7 +1,6 @@
 #include "run/identity.hpp"
 
 #include <filesystem>
-#include <map>
 
 #include "core/files.hpp"
 #include "core/seal.hpp"
@@ -13,13 +12,21 @@ std::string runParamsSha256(const RunConfig& c) {
   h.add("format", "twofacets run params v1");
   h.add("scenario", c.scenario.name).add("agent", c.agent.name).add("root_seed", std::to_string(c.rootSeed));
   for (const auto& [k, s] : c.agentLayer.settings.entries()) h.add("agent." + k, formatValue(s.value));
-  for (const auto& [k, s] : c.scenarioLayer.settings.entries()) h.add("scenario." + k, formatValue(s.value));
-  // By file name, sorted: the same mazes in another checkout give the same identity.
-  std::map<std::string, std::string> mazes;
-  for (const auto& f : c.files)
-    if (std::filesystem::path(f).extension() == ".maze")
-      mazes[std::filesystem::path(f).filename().string()] = sha256File(f, kSpecFileLimit);
-  for (const auto& [name, sha] : mazes) h.add("maze:" + name, sha);
+  // A maze is named by its file's stem (the maze column of epochs.csv) and its content, not by
+  // the path that reached it: the same mazes from another checkout, node or study folder give
+  // the same hash.
+  auto maze = [](const std::string& path) {
+    return std::filesystem::path(path).stem().string() + " " + sha256File(path, kSpecFileLimit);
+  };
+  const auto& scenario = c.scenarioLayer.settings;
+  for (const auto& [k, s] : scenario.entries()) {
+    if (k == "maze.before" || k == "maze.after") {
+      const std::string value = formatValue(s.value);
+      h.add("scenario." + k, value.empty() ? std::string() : maze(scenario.path(k)));
+    } else {
+      h.add("scenario." + k, formatValue(s.value));
+    }
+  }
   return h.hex();
 }
 

@@ -9,10 +9,11 @@
 namespace twofacets {
 
 // SHA-256 (hex) of: the scenario and agent names, the root seed, every resolved agent and
-// scenario parameter (key=value, as the manifest's values are formatted), and the SHA-256 of
-// every maze file read, by file name. Not in it, because the rows do not depend on them: the
-// thread count, the seed range (each row names its seed), the command line, the code version
-// (recorded in the manifest, not compared; reproduce/README.md) and where the spec folder is.
+// scenario parameter (key=value, as the manifest's values are formatted), the maze parameters
+// as the maze's stem and the SHA-256 of its file. Not in it, because the rows do not depend on
+// them: the thread count, the seed range (each row names its seed), the command line, the code
+// version (recorded in the manifest, not compared; reproduce/README.md) and where the spec
+// folder or the maze files are.
 std::string runParamsSha256(const RunConfig& config);
 
 }  // namespace twofacets

@@ -188,9 +188,11 @@ std::string mergeChunks(const std::string& pairFolder, const PlanPair& pair, See
 }
 
 MergeSummary mergePlan(const Plan& plan, const std::string& out, SeedRange seeds) {
-  if (!fs::is_directory(out)) throw InputError("--out " + out + ": no such folder (has the sweep run?)");
-  const FolderLock alone = FolderLock::take(out, kSweepLock, FolderLock::Mode::exclusive,
-                                            out + ": a sweep is writing into this folder; merge after it has finished");
+  // A folder that does not exist has no sweep to wait for: the first pair's manifest says so.
+  std::optional<FolderLock> alone;
+  if (fs::is_directory(out))
+    alone = FolderLock::take(out, kSweepLock, FolderLock::Mode::exclusive,
+                             out + ": a sweep is writing into this folder; merge after it has finished");
   const auto record = readFileIfPresent(out + "/sweep.json");
   const auto swept = record ? unsealJson(*record, out + "/sweep.json") : nlohmann::ordered_json();
   MergeSummary s;

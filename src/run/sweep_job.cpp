@@ -60,7 +60,7 @@ std::string pairKey(const RunConfig& c) { return c.scenario.name + "/" + c.agent
 // OUT/sweep.json: the parameters of every pair of every plan swept into OUT. A sweep with other
 // settings is refused here even when it would touch none of the pairs this shard writes, so
 // that one folder never holds pairs of two settings (claims compares pairs with each other).
-void claimSweepFolder(const SweepOptions& o, const std::vector<ResolvedPair>& pairs) {
+void claimSweepFolder(const Plan& plan, const SweepOptions& o, const std::vector<ResolvedPair>& pairs) {
   const std::string path = o.out + "/sweep.json";
   const FolderLock lock = FolderLock::wait(o.out, kCommitLock, FolderLock::Mode::exclusive);
   ordered_json record = {{"tool", "twofacets"}, {"pairs", ordered_json::object()}};
@@ -82,6 +82,14 @@ void claimSweepFolder(const SweepOptions& o, const std::vector<ResolvedPair>& pa
       known[key] = p.params;
       changed = true;
     } else if (known[key] != p.params) {
+      // The pair's manifest, if it is there, says which parameter differs.
+      const std::string manifest = p.folder + "/manifest.json";
+      if (const auto existing = readFileIfPresent(manifest)) {
+        const std::string conflict = manifestConflict(*existing, sweepManifestJson(plan, o, p.config));
+        if (!conflict.empty())
+          throw InputError(manifest + ": this folder holds a sweep with other settings (" + conflict +
+                           "); use another --out");
+      }
       throw InputError(path + ": this folder holds a sweep of " + key +
                        " with other parameters (see its manifest.json); use another --out");
     }
@@ -156,7 +164,7 @@ SweepSummary runSweep(const Plan& plan, const SweepOptions& o, const SweepProgre
   const FolderLock shardLock = FolderLock::take(
       o.out, "shard-" + std::to_string(o.shard.index) + "-of-" + std::to_string(o.shard.count), FolderLock::Mode::exclusive,
       o.out + ": shard " + shardName + " of a sweep is already running into this folder");
-  claimSweepFolder(o, resolved);
+  claimSweepFolder(plan, o, resolved);
   SweepSummary summary;
   summary.chunks = jobs.size();
   std::vector<bool> used(pairs.size(), false);

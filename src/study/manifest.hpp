@@ -2,10 +2,13 @@
 // What every manifest the studies write starts with. Private to src/study (nlohmann::json is
 // not part of twofacets::core's interface).
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "claims/claim.hpp"
+#include "core/folder_lock.hpp"
 #include "study/point.hpp"
 
 namespace twofacets::study {
@@ -16,5 +19,18 @@ nlohmann::ordered_json manifestHead(const StudyContext& ctx);
 // SHA-256), the seeds, the root seed and the power replicates.
 nlohmann::ordered_json studyManifest(const StudyContext& ctx, const std::string& study, const std::string& planFile,
                                      const std::string& planSha256, const claims::ClaimsFile& claims);
+
+// Creates OUT and takes its study lock for the study's life (O8): two studies writing points
+// into one folder at once would each trust the other's half-written point.
+FolderLock lockStudyFolder(const std::string& out);
+
+// The study's tables and its manifest in OUT, all new or all as they were (core/staged_files.hpp):
+// each table sealed (core/seal.hpp) with studyInputs(manifest), whose "outputs" records their
+// seals; the manifest sealed too.
+void writeStudyTables(const std::string& out, nlohmann::ordered_json manifest,
+                      const std::vector<std::pair<std::string, std::string>>& tables);
+// The hash of what a study's tables were made from: its manifest without the command line, the
+// thread count and the code version (which do not change the tables).
+std::string studyInputs(const nlohmann::ordered_json& manifest);
 
 }  // namespace twofacets::study

@@ -1,5 +1,9 @@
 #include "study/point.hpp"
 
+#include "core/json_seal.hpp"
+#include "core/seal.hpp"
+#include "core/staged_files.hpp"
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +17,7 @@
 #include "claims/report.hpp"
 #include "config/spec.hpp"
 #include "core/error.hpp"
+#include "run/identity.hpp"
 #include "run/output.hpp"
 #include "study/csv.hpp"
 #include "study/manifest.hpp"
@@ -85,23 +90,25 @@ bool reusable(const std::string& folder, const ordered_json& inputs) {
   const std::string text = readText(folder + "/manifest.json");
   if (text.empty()) return false;
   try {
-    const auto m = ordered_json::parse(text);
+    const auto m = unsealJson(text, folder + "/manifest.json");
     if (m.at("inputs") != inputs) return false;
     for (const auto& [file, sha] : m.at("outputs").items())
       if (!fs::exists(folder + "/" + file) || sha256File(folder + "/" + file) != sha.get<std::string>()) return false;
     return true;
   } catch (const nlohmann::json::exception&) {
     return false;
+  } catch (const InputError&) {
+    return false;  // a damaged point is computed again, never trusted
   }
 }
 
 // Copies a complete point with the same inputs into `folder` (manifest last, renamed).
 void copyPoint(const std::string& from, const std::string& folder, const std::string& name) {
   for (const char* file : {"claims.json", "claims.csv"}) writeFileAtomic(folder + "/" + file, readText(from + "/" + file));
-  auto m = ordered_json::parse(readText(from + "/manifest.json"));
+  auto m = unsealJson(readText(from + "/manifest.json"), from + "/manifest.json");
   m["point"] = name;
   m["copied_from"] = from;
-  writeFileAtomic(folder + "/manifest.json", m.dump(2) + "\n");
+  writeFileAtomic(folder + "/manifest.json", sealJson(std::move(m)));
 }
 
 void createFolder(const std::string& folder) {
@@ -120,6 +127,36 @@ ordered_json manifestHead(const StudyContext& ctx) {
   m["command"] = ctx.argv;
   m["threads"] = ctx.threads;
   return m;
+}
+
+FolderLock lockStudyFolder(const std::string& out) {
+  createFolder(out);
+  return FolderLock::take(out, "study", FolderLock::Mode::exclusive,
+                          out + ": another study is writing into this folder; wait for it or use another --out");
+}
+
+void writeStudyTables(const std::string& out, ordered_json manifest,
+                      const std::vector<std::pair<std::string, std::string>>& tables) {
+  const std::string inputs = studyInputs(manifest);
+  StagedFiles staged(out);
+  ordered_json outputs = ordered_json::object();
+  for (const auto& [name, body] : tables) {
+    std::string sealed = sealCsv(body, inputs);
+    outputs[name] = unsealCsv(sealed, name).seal.sha256;
+    staged.add(name, std::move(sealed));
+  }
+  manifest["inputs_sha256"] = inputs;
+  manifest["outputs"] = outputs;
+  staged.add("manifest.json", sealJson(std::move(manifest)));
+  staged.commit();
+}
+
+std::string studyInputs(const ordered_json& manifest) {
+  ordered_json m = manifest;
+  for (const char* key : {"tool", "version", "git_commit", "command", "threads", "outputs", "inputs_sha256"}) m.erase(key);
+  InputsHash h;
+  h.add("format", "twofacets study v1").add("manifest", m.dump());
+  return h.hex();
 }
 
 ordered_json studyManifest(const StudyContext& ctx, const std::string& study, const std::string& planFile,
@@ -194,8 +231,12 @@ PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const 
       if (progress) progress(i, pairs.size(), done, total);
     };
     const auto results = runSeeds(scenario, p.config.agent, p.config.rootSeed, ctx.seeds, ctx.threads, seedProgress);
-    cache.put(epochTableOf(claims::epochsPath(point.folder, p.pair.scenario, p.pair.agent), p.pair.scenario,
-                           p.pair.agent, results));
+    auto table = epochTableOf(claims::epochsPath(point.folder, p.pair.scenario, p.pair.agent), p.pair.scenario,
+                              p.pair.agent, results);
+    // The hash the epochs.csv of these rows would have, so that the claims table's seal names
+    // the same inputs as `twofacets claims` on a run of the same seeds (O5).
+    table.sha256 = sha256Hex(sealCsv(epochsCsv(scenario, p.config.agent, results), runParamsSha256(p.config)));
+    cache.put(std::move(table));
   }
   claims::EvaluateOptions options;
   options.rootSeed = ctx.rootSeed;
@@ -210,14 +251,14 @@ PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const 
   m["note"] = "per-seed results were kept in memory only (no epochs.csv); inputs are compared on resume";
   m["inputs"] = inputs;
   m["outputs"] = {{"claims.csv", sha256File(csvPath)}, {"claims.json", sha256File(claims::sidecarPath(csvPath))}};
-  writeFileAtomic(point.folder + "/manifest.json", m.dump(2) + "\n");
+  writeFileAtomic(point.folder + "/manifest.json", sealJson(std::move(m)));
   return {readClaimRows(csvPath), true};
 }
 
 std::vector<ClaimRow> readClaimRows(const std::string& path) {
-  const std::string text = readText(path);
-  if (text.empty()) throw InputError(path + ": cannot read the claims table");
-  const auto records = parseCsv(text, path);
+  const std::string file = readText(path);
+  if (file.empty()) throw InputError(path + ": cannot read the claims table");
+  const auto records = parseCsv(std::string(unsealCsv(file, path).body), path);
   if (records.empty() || joinCsvHeader(records.front()) != claims::kClaimsHeader)
     throw InputError(path + ":1: not a claims table (expected the header " + std::string(claims::kClaimsHeader) + ")");
   std::vector<ClaimRow> rows;

@@ -9,6 +9,7 @@
 #include "run/format.hpp"
 #include "run/output.hpp"
 #include "stats/clopper_pearson.hpp"
+#include "core/folder_lock.hpp"
 #include "study/manifest.hpp"
 
 namespace twofacets::study {
@@ -144,6 +145,7 @@ std::vector<ClaimShare> claimShares(const std::vector<TripleResult>& triples, do
 RobustnessResult runRobustness(const StudyContext& ctx, const RobustnessPlan& plan, const GeneratorSpec& generator,
                                const claims::ClaimsFile& claims, std::uint64_t triples, const std::string& out,
                                const StudyReporter& reporter) {
+  const FolderLock alone = lockStudyFolder(out);
   const auto scenarios = scenarioMazes(ctx);
   RobustnessResult result;
   const std::size_t total = triples + 1;
@@ -199,10 +201,9 @@ RobustnessResult runRobustness(const StudyContext& ctx, const RobustnessPlan& pl
   m["triples"] = triples;
   m["shares"] = "share of generated triples whose verdict is reproduced; 95% Clopper-Pearson interval; the paper's "
                 "own triple is OUT/paper and the last row of triples.csv, not counted in shares.csv";
-  writeFileAtomic(out + "/triples.csv", triplesCsv(result));
-  writeFileAtomic(out + "/shares.csv", sharesCsv(result.shares));
-  writeFileAtomic(out + "/power.csv", powerCsv(result));
-  writeFileAtomic(out + "/manifest.json", m.dump(2) + "\n");
+  writeStudyTables(out, std::move(m), {{"triples.csv", triplesCsv(result)},
+                                       {"shares.csv", sharesCsv(result.shares)},
+                                       {"power.csv", powerCsv(result)}});
   return result;
 }
 

@@ -5,6 +5,7 @@
 
 #include "run/output.hpp"
 #include "study/csv.hpp"
+#include "core/folder_lock.hpp"
 #include "study/manifest.hpp"
 
 namespace twofacets::study {
@@ -36,8 +37,8 @@ std::string combinedAmbiguities(const SensitivityPlan& plan, std::vector<std::si
   return out;
 }
 
-std::string manifestJson(const StudyContext& ctx, const SensitivityPlan& plan, const claims::ClaimsFile& claims,
-                         const SensitivityResult& r) {
+nlohmann::ordered_json manifestDocument(const StudyContext& ctx, const SensitivityPlan& plan,
+                                        const claims::ClaimsFile& claims, const SensitivityResult& r) {
   nlohmann::ordered_json j =
       studyManifest(ctx, "sensitivity to the ambiguity register (issue 4 item 6)", plan.file, plan.sha256, claims);
   j["post_hoc"] = kPostHocNote;
@@ -49,7 +50,7 @@ std::string manifestJson(const StudyContext& ctx, const SensitivityPlan& plan, c
   nlohmann::ordered_json unvaried = nlohmann::ordered_json::object();
   for (const auto& u : plan.unvaried) unvaried[u.key] = u.why;
   j["unvaried_switches"] = unvaried;
-  return j.dump(2) + "\n";
+  return j;
 }
 
 std::string searchCsv(const SensitivityResult& r) {
@@ -66,6 +67,7 @@ std::string searchCsv(const SensitivityResult& r) {
 
 SensitivityResult runSensitivity(const StudyContext& ctx, const SensitivityPlan& plan, const claims::ClaimsFile& claims,
                                  const std::string& out, const StudyReporter& reporter) {
+  const FolderLock alone = lockStudyFolder(out);
   SensitivityResult result;
   const std::size_t total = plan.readings.size() + 2;
   std::size_t index = 0;
@@ -132,11 +134,11 @@ SensitivityResult runSensitivity(const StudyContext& ctx, const SensitivityPlan&
                                 "post hoc: the combination that reproduced the most claims (exploratory)", bestSets,
                                 point(out + "/best", "best", bestSets, total - 1, total)));
 
-  writeFileAtomic(out + "/readings.csv", readingsCsv(result));
-  writeFileAtomic(out + "/verdicts.csv", verdictsCsv(result));
-  writeFileAtomic(out + "/table.csv", tableCsv(result));
-  writeFileAtomic(out + "/search.csv", searchCsv(result));
-  writeFileAtomic(out + "/manifest.json", manifestJson(ctx, plan, claims, result));
+  auto manifest = manifestDocument(ctx, plan, claims, result);
+  writeStudyTables(out, std::move(manifest), {{"readings.csv", readingsCsv(result)},
+                                              {"verdicts.csv", verdictsCsv(result)},
+                                              {"table.csv", tableCsv(result)},
+                                              {"search.csv", searchCsv(result)}});
   return result;
 }
 

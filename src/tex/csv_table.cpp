@@ -6,13 +6,19 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/seal.hpp"
 #include "run/output.hpp"
 #include "study/csv.hpp"
 
 namespace twofacets::tex {
 
 CsvTable readCsvTable(const std::string& path) {
-  auto records = study::parseCsv(readFileText(path), path);
+  const std::string file = readFileText(path);
+  return csvTableOf(std::string(unsealCsv(file, path).body), path);
+}
+
+CsvTable csvTableOf(const std::string& body, const std::string& path) {
+  auto records = study::parseCsv(body, path);
   if (records.empty()) throw InputError(path + ":1: empty file, expected a header");
   CsvTable t;
   t.path = path;

@@ -19,7 +19,10 @@ struct CsvTable {
   std::string where(std::size_t row) const;  // "path:line" of a data row (header is line 1)
 };
 
-// Reads the file; a missing file, an empty one or a row of another width is an InputError.
+// Reads the file and checks its seal (core/seal.hpp); a missing file, a broken seal, an empty
+// table or a row of another width is an InputError.
 CsvTable readCsvTable(const std::string& path);
+// A table from text already checked (a body with its seal removed); `path` for messages.
+CsvTable csvTableOf(const std::string& body, const std::string& path);
 
 }  // namespace twofacets::tex

@@ -1,5 +1,7 @@
 #include "tex/findings.hpp"
 
+#include "run/results_check.hpp"
+
 #include <algorithm>
 #include <map>
 
@@ -37,7 +39,7 @@ std::vector<Finding> readFindings(const std::string& file) {
     f.where = tomlWhere(t, file);
     for (const auto& [key, value] : t.as_table()) {
       static const char* known[] = {"key", "scenario", "agent", "column", "epochs", "scale", "digits", "what"};
-      if (std::none_of(std::begin(known), std::end(known), [&](const char* k) { return key == k; }))
+      if (std::none_of(std::begin(known), std::end(known), [&name = key](const char* k) { return name == k; }))
         throw InputError(tomlWhere(value, file) + ": unknown key '" + key + "'");
     }
     f.key = stringField(t, "key", file);
@@ -78,7 +80,10 @@ std::string findingsTex(const std::string& findingsFile, const std::string& resu
   for (const auto& f : readFindings(findingsFile)) {
     const std::string path = resultsDir + "/" + f.scenario + "/" + f.agent + "/epochs.csv";
     auto it = tables.find(path);
-    if (it == tables.end()) it = tables.emplace(path, readCsvTable(path)).first;
+    if (it == tables.end()) {
+      const CheckedEpochs checked = readCheckedEpochs(path, f.scenario, f.agent);  // O6
+      it = tables.emplace(path, csvTableOf(std::string(checked.body()), path)).first;
+    }
     const CsvTable& t = it->second;
     const bool capped = f.column == "capped";  // 1 for an epoch that hit the cap
     const std::size_t col = t.column(capped ? "reached_goal" : f.column);
@@ -86,7 +91,7 @@ std::string findingsTex(const std::string& findingsFile, const std::string& resu
     double sum = 0.0;
     std::size_t n = 0;
     for (std::size_t r = 0; r < t.rows.size(); ++r) {
-      const double epoch = std::stod(t.rows[r][epochCol]);
+      const double epoch = t.number(r, t.header[epochCol]);
       if (epoch < f.first || epoch > f.last) continue;
       const double v = t.number(r, t.header[col]);
       sum += capped ? 1.0 - v : v;

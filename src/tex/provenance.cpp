@@ -1,5 +1,8 @@
 #include "tex/provenance.hpp"
 
+#include "core/json_seal.hpp"
+#include "run/results_check.hpp"
+
 #include <filesystem>
 #include <sstream>
 
@@ -14,7 +17,7 @@ namespace twofacets::tex {
 
 namespace {
 
-std::string field(const nlohmann::json& j, const std::string& key, const std::string& path) {
+std::string field(const nlohmann::ordered_json& j, const std::string& key, const std::string& path) {
   if (!j.contains(key)) throw InputError(path + ": no field '" + key + "'");
   const auto& v = j.at(key);
   return v.is_string() ? v.get<std::string>() : v.dump();
@@ -34,12 +37,7 @@ ProvenanceTex provenanceTex(const ProvenanceInput& in) {
   ProvenanceTex out;
   std::string commit, compiler, version, root, seeds;
   for (const auto& path : in.manifests) {
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(readFileText(path));
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(path + ": not JSON (" + std::string(e.what()) + ")");
-    }
+    const nlohmann::ordered_json j = unsealJson(readFileText(path), path);
     same(commit, field(j, "git_commit", path), "git_commit", path);
     same(compiler, field(j, "compiler", path), "compiler", path);
     same(version, field(j, "version", path), "version", path);
@@ -50,6 +48,7 @@ ProvenanceTex provenanceTex(const ProvenanceInput& in) {
     same(seeds, range + " (" + j["seeds"]["count"].dump() + " seeds)", "seeds", path);
     const std::string epochs = (std::filesystem::path(path).parent_path() / "epochs.csv").string();
     const std::string pair = field(j, "scenario", path) + "/" + field(j, "agent", path);
+    (void)readCheckedEpochs(epochs, field(j, "scenario", path), field(j, "agent", path));  // O6: the pair is whole
     out.runs += std::string("\\texttt{") + escape(pair) + "} & " + range + " & \\texttt{" + sha256File(epochs).substr(0, 16) +
                 "} \\\\\n";
     std::string command;

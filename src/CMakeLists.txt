@@ -14,7 +14,7 @@ target_sources(twofacets_core PRIVATE run/reference_runner.cpp)  # the literal r
 target_sources(twofacets_core PRIVATE
   stats/descriptive.cpp stats/t_tests.cpp stats/rank_sum.cpp stats/mann_whitney.cpp stats/wilcoxon.cpp
   stats/holm.cpp stats/bootstrap.cpp stats/clopper_pearson.cpp stats/resampled_location.cpp stats/location_bootstrap.cpp
-  claims/claim.cpp claims/claims_file.cpp claims/epochs_table.cpp claims/per_seed.cpp claims/claim_test.cpp
+  claims/claim.cpp claims/claims_file.cpp claims/epochs_table.cpp claims/per_seed.cpp claims/significance.cpp
   claims/verdict.cpp claims/power.cpp claims/aa.cpp claims/parallel.cpp claims/evaluate.cpp claims/report.cpp
   claims/curves.cpp claims/root_seed.cpp)
 target_sources(twofacets_core PRIVATE maze/generate.cpp

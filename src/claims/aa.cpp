@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "claims/claim_test.hpp"
+#include "claims/significance.hpp"
 
 namespace twofacets::claims {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "claims/claim.hpp"
-#include "claims/claim_test.hpp"
+#include "claims/significance.hpp"
 #include "claims/epochs_table.hpp"
 #include "claims/power.hpp"
 #include "claims/verdict.hpp"

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "claims/claim_test.hpp"
+#include "claims/significance.hpp"
 
 namespace twofacets::claims {
 

@@ -1,4 +1,4 @@
-#include "claims/claim_test.hpp"
+#include "claims/significance.hpp"
 
 #include <vector>
 

@@ -195,6 +195,9 @@ expect_input_error "--shard 3/3: " "shard index too large" sweep --plan "$PLAN" 
 expect_input_error "--shard x: " "malformed shard" sweep --plan "$PLAN" --out bad --shard x
 expect_input_error "--seeds 9-2: " "bad seeds" sweep --plan "$PLAN" --out bad --seeds 9-2
 expect_input_error "--seeds 9-2: " "bad seeds (merge)" merge --plan "$PLAN" --out bad --seeds 9-2
+expect_input_error "--seeds 0-9999999: 10000000 seeds x 1000000 epochs is more than" \
+  "a sweep whose merged epochs.csv could not be read back" \
+  sweep --plan "$PLAN" --out bad --seeds 0-9999999 --set epoch.count=1000000
 [ -e bad ] && fail "bad input created the output folder"
 
 # --- the figures' plan itself: every pair runs and merges (test_seeds, 20 epochs) ----------

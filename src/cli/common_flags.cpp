@@ -108,17 +108,6 @@ CLI::Validator finiteNumberCheck() {
 
 CLI::Option* withNumberCheck(CLI::Option* option, const CLI::Validator& check) { return option->transform(check); }
 
-void requireResultsFit(const SeedRange& seeds, int epochs, const std::string& flag) {
-  constexpr std::uint64_t kMinRowBytes = 22;
-  const std::uint64_t maxRows = kResultsFileLimit / kMinRowBytes;
-  const std::uint64_t n = seeds.count(), e = static_cast<std::uint64_t>(std::max(epochs, 0));
-  if (e != 0 && n > maxRows / e)
-    throw InputError(flag + " " + std::to_string(seeds.first) + "-" + std::to_string(seeds.last) + ": " +
-                     std::to_string(n) + " seeds x " + std::to_string(e) + " epochs is more than the " +
-                     std::to_string(maxRows) + " rows an epochs.csv of at most " + std::to_string(kResultsFileLimit) +
-                     " bytes can hold");
-}
-
 void refuseEmptyValues(CLI::App& app) {
   const CLI::Validator nonEmpty([](std::string& text) { return text.empty() ? "an empty value is not allowed" : ""; },
                                 "");

@@ -70,12 +70,6 @@ CLI::Option* addNumberOption(CLI::App* cmd, const std::string& name, T& value, c
   return withNumberCheck(cmd->add_option(name, value, help), check);
 }
 
-// A run of `seeds` x `epochs` rows must give an epochs.csv the suite can read back
-// (kResultsFileLimit of core/files.hpp, 16 GiB): a row is at least 22 bytes (eleven one-character
-// fields, ten commas, the line's end), so more than 780,903,144 rows could not possibly fit and
-// are refused before any is computed: "FLAG A-B: N seeds x M epochs ...". Below that, memory that
-// runs out ends the command with main.cpp's one line "out of memory: ..." (exit 1).
-void requireResultsFit(const SeedRange& seeds, int epochs, const std::string& flag);
 
 // An empty value never stands for a default (`--spec ''` used to mean the source tree's spec/,
 // `--aa ''` no A-vs-A table): every option of `app` and its subcommands that takes a value

@@ -15,6 +15,13 @@ inline constexpr const char* kEpochsHeader =
     "scenario,agent,seed,epoch,maze,steps,reached_goal,estimation_error,detections,temperature,"
     "learning_rate";
 
+// A run of `seeds` x `epochs` rows must give an epochs.csv the suite can read back
+// (kResultsFileLimit of core/files.hpp, 16 GiB): a row is at least 22 bytes (eleven one-character
+// fields, ten commas, the line's end), so more than 780,903,144 rows could not possibly fit and
+// are refused before any is computed: "FLAG A-B: N seeds x M epochs ...". Below that, memory that
+// runs out ends the command with main.cpp's one line "out of memory: ..." (exit 1).
+void requireResultsFit(const SeedRange& seeds, int epochs, const std::string& flag);
+
 // epochs.csv's header and rows; the file as written is this sealed with the run's parameters
 // (sealCsv(body, runParamsSha256(config)), core/seal.hpp).
 std::string epochsCsv(const Scenario& scenario, const AgentParams& agent,

@@ -150,6 +150,7 @@ SweepSummary runSweep(const Plan& plan, const SweepOptions& o, const SweepProgre
   std::vector<ResolvedPair> resolved;
   for (const auto& pair : pairs) {
     RunConfig config = resolveRun(o.specDir, pair.scenario, pair.agent, o.sets);
+    requireResultsFit(o.seeds, config.scenario.epochs, "--seeds");  // the merged epochs.csv
     Scenario scenario = buildScenario(config.scenario);
     std::string params = runParamsSha256(config);
     resolved.push_back({std::move(config), std::move(scenario), pairDir(o.out, pair), std::move(params)});

@@ -124,11 +124,13 @@ done
 sweep --out disjoint --shard 0/14 "${SHORT[@]}" 2>/dev/null || fail "shard 0/14"
 refused 2 "disjoint/(sweep|S1/q_tmin0\.05/manifest)\.json: this folder holds a sweep .*other" \
   "a shard of other settings touching another pair" sweep --out disjoint --shard 13/14 "${OTHER[@]}"
-# The same sweep twice at once, and a merge during a sweep: refused, nothing changed.
-"$BIN" sweep --spec "$SPEC" --plan "$PLAN" --out busy --threads 1 2>/dev/null & pid=$!  # the binary, not a subshell
+# The same sweep twice at once, and a merge during a sweep: refused, nothing changed. 1000 seeds,
+# so that the sweep still runs when the merge starts (the plan's 20 took 0.3 s, 0.9 s under ASan,
+# about the time the two checks take); it is killed after them.
+"$BIN" sweep --spec "$SPEC" --plan "$PLAN" --out busy --threads 1 --seeds 0-999 2>/dev/null & pid=$!  # the binary, not a subshell
 for _ in $(seq 1 2000); do [ -n "$(find busy -name '*.csv' 2>/dev/null | head -n 1)" ] && break; sleep 0.005; done
 refused 1 "busy: shard 0/1 of a sweep is already running into this folder \(busy/\.twofacets-shard-0-of-1\.lock is held\)" \
-  "a second sweep into a folder a sweep is writing" sweep --out busy --threads 1
+  "a second sweep into a folder a sweep is writing" sweep --out busy --threads 1 --seeds 0-999
 refused 1 "busy: a sweep is writing into this folder; merge after it has finished" "a merge during a sweep" merge --out busy
 kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
 # Its lock died with it: the folder is free again.

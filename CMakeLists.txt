@@ -15,6 +15,7 @@ include(cmake/warnings.cmake)
 include(cmake/version.cmake)
 
 add_subdirectory(src)
+include(cmake/sanitizers.cmake)  # after src: it adds to twofacets_core's link interface
 if(TWOFACETS_IS_TOP)
   add_subdirectory(bench)
 endif()
@@ -29,3 +30,7 @@ if(TWOFACETS_BUILD_TESTS)
   add_subdirectory(reproduce)
   add_subdirectory(report)
 endif()
+
+# Fuzz targets (issue 17): their library and replay test in every build, the libFuzzer
+# executables with TWOFACETS_FUZZ. Last, so that the tests' helpers are defined.
+add_subdirectory(fuzz)

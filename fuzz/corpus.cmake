@@ -1,0 +1,91 @@
+# Stages the seed corpora: cmake -DSRC=<source tree> -DOUT=<folder> -P fuzz/corpus.cmake.
+# OUT/<target>/ gets the project's own inputs of that kind (copied fresh at every build, so
+# they follow the spec and the test data) and the hand-made seeds of fuzz/seeds/<target>/;
+# OUT/set.dict gets the --set keys of the spec's base files. The regression inputs stay in
+# tests/data/fuzz/ (fuzz/run.sh adds them to each run).
+cmake_minimum_required(VERSION 3.25)  # the policies of the project's CMake
+include(${CMAKE_CURRENT_LIST_DIR}/target_list.cmake)
+set(results_csv stats_tests/data/results/*/*/epochs.csv)
+set(corpus_maze spec/mazes/*.maze)
+set(corpus_seeds "")
+set(corpus_shard "")
+set(corpus_set "")
+set(corpus_agent spec/agents/*.toml)
+set(corpus_scenario spec/scenarios/*.toml)
+set(corpus_plan reproduce/figures.toml reproduce/tests/tiny.toml)
+set(corpus_claims spec/claims.toml stats_tests/data/claims_*.toml)
+set(corpus_sensitivity reproduce/sensitivity.toml reproduce/tests/tiny_sensitivity.toml)
+set(corpus_robustness reproduce/robustness.toml)
+set(corpus_csv ${results_csv} tests/data/golden/*.csv)
+set(corpus_csv_table ${results_csv} tests/data/golden/*.csv)
+set(corpus_epochs ${results_csv})
+set(corpus_chunk ${results_csv})
+set(corpus_manifest "")
+set(corpus_seal ${results_csv})
+# The targets that seal their input themselves get the body: a file's seal line is dropped.
+set(unsealed csv_table epochs chunk)
+
+set(seal_prefix "# twofacets-seal v1 ")
+set(inputs aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa)
+
+foreach(target IN LISTS TWOFACETS_FUZZ_TARGETS)
+  file(REMOVE_RECURSE ${OUT}/${target})
+  file(MAKE_DIRECTORY ${OUT}/${target})
+  set(files "")
+  foreach(pattern IN LISTS corpus_${target})
+    file(GLOB matched RELATIVE ${SRC} ${SRC}/${pattern})
+    list(APPEND files ${matched})
+  endforeach()
+  file(GLOB hand RELATIVE ${SRC} ${SRC}/fuzz/seeds/${target}/*)
+  list(APPEND files ${hand})
+  if(files STREQUAL "")
+    message(FATAL_ERROR "fuzz/corpus.cmake: no seed inputs for target ${target}")
+  endif()
+  foreach(f IN LISTS files)
+    # One flat folder: the path, with '/' as '_', keeps names of different folders apart.
+    string(REPLACE "/" "_" name ${f})
+    if(NOT target IN_LIST unsealed AND NOT target STREQUAL "seal")
+      configure_file(${SRC}/${f} ${OUT}/${target}/${name} COPYONLY)  # bytes as they are (NULs too)
+      continue()
+    endif()
+    file(READ ${SRC}/${f} text)
+    string(FIND "${text}" "\n${seal_prefix}" at REVERSE)
+    if(NOT at EQUAL -1)
+      math(EXPR at "${at} + 1")
+      string(SUBSTRING "${text}" 0 ${at} text)  # the body, without its seal line
+    endif()
+    if(target STREQUAL "seal")
+      # Sealed as sealCsv does, so the fuzzer starts from files the seal check accepts.
+      string(REGEX MATCHALL "\n" newlines "${text}")
+      list(LENGTH newlines lines)
+      set(head "${text}${seal_prefix}lines=${lines} inputs=${inputs}")
+      string(SHA256 sha "${head}")
+      set(text "${head} sha256=${sha}\n")
+    endif()
+    file(WRITE ${OUT}/${target}/${name} "${text}")
+  endforeach()
+endforeach()
+
+# A sealed JSON document for the seal target (core/json_seal.hpp: the seal is the SHA-256 of
+# the compact dump without it).
+set(doc "{\"scenario\":\"S1\",\"agent\":\"dae\",\"seeds\":{\"first\":0,\"last\":1}}")
+string(SHA256 sha "${doc}")
+string(REGEX REPLACE "}$" ",\"seal\":\"${sha}\"}" sealed "${doc}")
+file(WRITE ${OUT}/seal/sealed.json "${sealed}\n")
+
+# The dictionary of the --set target: every "section.key=" of the spec's base files.
+set(dict "")
+foreach(base spec/agents/base.toml spec/scenarios/base.toml)
+  file(STRINGS ${SRC}/${base} lines)
+  set(section "")
+  foreach(line IN LISTS lines)
+    if(line MATCHES "^\\[([a-z_]+)\\]")
+      set(section ${CMAKE_MATCH_1})
+    elseif(line MATCHES "^([a-z_0-9]+) *=")
+      string(APPEND dict "\"${section}.${CMAKE_MATCH_1}=\"\n")
+    endif()
+  endforeach()
+endforeach()
+file(WRITE ${OUT}/set.dict.new "${dict}")
+file(COPY_FILE ${OUT}/set.dict.new ${OUT}/set.dict ONLY_IF_DIFFERENT)
+file(REMOVE ${OUT}/set.dict.new)

@@ -1,0 +1,27 @@
+#include "fuzz/targets.hpp"
+
+namespace twofacets::fuzz {
+
+const std::vector<Target>& targets() {
+  static const std::vector<Target> all{
+      {"maze", fuzzMaze},
+      {"seeds", fuzzSeeds},
+      {"shard", fuzzShard},
+      {"set", fuzzSet},
+      {"agent", fuzzAgent},
+      {"scenario", fuzzScenario},
+      {"plan", fuzzPlan},
+      {"claims", fuzzClaims},
+      {"sensitivity", fuzzSensitivity},
+      {"robustness", fuzzRobustness},
+      {"csv", fuzzCsv},
+      {"csv_table", fuzzCsvTable},
+      {"epochs", fuzzEpochs},
+      {"chunk", fuzzChunk},
+      {"manifest", fuzzManifest},
+      {"seal", fuzzSeal},
+  };
+  return all;
+}
+
+}  // namespace twofacets::fuzz

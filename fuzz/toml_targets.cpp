@@ -1,0 +1,132 @@
+// The TOML readers: agent presets, scenarios, sweep plans, the claims file and the two study
+// plans. They take paths, so each input is written to a scratch file first; the spec and the
+// plans they are checked against are the project's own.
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "claims/claims_file.hpp"
+#include "config/settings.hpp"
+#include "fuzz/contract.hpp"
+#include "fuzz/param_checks.hpp"
+#include "fuzz/targets.hpp"
+#include "fuzz/where.hpp"
+#include "run/plan.hpp"
+#include "study/robustness_plan.hpp"
+#include "study/sensitivity_plan.hpp"
+
+namespace twofacets::fuzz {
+namespace {
+
+bool validRange(SeedRange r) {
+  return r.first <= r.last && r.last - r.first < kMaxSeeds;
+}
+
+const study::StudyContext& studyContext() {
+  static const study::StudyContext ctx = [] {
+    study::StudyContext c;
+    c.specDir = specDir();
+    // The test plan's two pairs, not the figures' ten: every reading resolves every pair, and
+    // with ten the real sensitivity.toml takes longer than the fuzzer's -timeout under ASan.
+    c.plan = loadPlan(reproduceDir() + "/tests/tiny.toml", c.specDir);
+    return c;
+  }();
+  return ctx;
+}
+
+}  // namespace
+
+// The preset and scenario targets layer the input over the base file as loadAgentSettings and
+// loadScenarioSettings do (their name-or-path lookup is no parsing), with the base read once:
+// parsing it again for every input would halve the fuzzer's speed for nothing.
+int fuzzAgent(const std::uint8_t* data, std::size_t size) {
+  static const Settings base = Settings::fromFile(specDir() + "/agents/base.toml");
+  const std::string path = scratchFile("agents/fuzz.toml", asText(data, size));
+  std::optional<AgentParams> a;
+  if (!accepts([&] {
+        Settings s = base;
+        s.overlay(Settings::fromFile(path));
+        a = agentFromSettings("fuzz", s);
+      }))
+    return 0;
+  checkAgent(*a);
+  return 0;
+}
+
+// The maze paths it names are not read: the maze parser has its own target, and a path the
+// fuzzer makes up could name any file of the machine (a FIFO would hang it).
+int fuzzScenario(const std::uint8_t* data, std::size_t size) {
+  static const Settings base = Settings::fromFile(specDir() + "/scenarios/base.toml");
+  const std::string path = scratchFile("scenarios/fuzz.toml", asText(data, size));
+  std::optional<ScenarioParams> s;
+  if (!accepts([&] {
+        Settings layered = base;
+        layered.overlay(Settings::fromFile(path));
+        s = scenarioFromSettings("fuzz", layered);
+      }))
+    return 0;
+  checkScenario(*s);
+  return 0;
+}
+
+int fuzzPlan(const std::uint8_t* data, std::size_t size) {
+  const std::string path = scratchFile("plan.toml", asText(data, size));
+  std::optional<Plan> p;
+  if (!accepts([&] { p = loadPlan(path, specDir()); })) return 0;
+  require(p->chunkSeeds >= 1 && p->chunkSeeds <= kMaxSeeds, "chunk_seeds out of [1, kMaxSeeds]");
+  require(validRange(p->seeds) && validRange(p->testSeeds), "a plan's seed range out of its bounds");
+  require(!p->figures.empty() && !p->pairs().empty(), "a plan without figures or pairs");
+  for (const auto& f : p->figures) {
+    require(!f.id.empty() && !f.agents.empty() && !f.metrics.empty(),
+            "a figure without id, agents or metrics");
+    require(f.panels.empty() || f.panels.size() == f.metrics.size(),
+            "a figure's panels do not match its metrics");
+  }
+  return 0;
+}
+
+int fuzzClaims(const std::uint8_t* data, std::size_t size) {
+  const std::string path = scratchFile("claims.toml", asText(data, size));
+  std::optional<claims::ClaimsFile> f;
+  if (!accepts([&] { f = claims::readClaimsFile(path); })) return 0;
+  require(f->family.alpha > 0 && f->family.alpha < 1 && f->family.confidence > 0 && f->family.confidence < 1,
+          "family alpha or confidence out of (0, 1)");
+  require(!f->claims.empty(), "a claims file without claims");
+  for (const auto& c : f->claims) {
+    using claims::Kind;
+    require(c.windows.size() == (c.summary == claims::Summary::change ? 2u : 1u),
+            "windows do not fit the summary");
+    for (const auto& w : c.windows) require(w.first >= 1 && w.first <= w.last, "a window with first > last");
+    require(c.agents.size() == (c.kind == Kind::compare ? 2u : 1u), "agents do not fit the kind");
+    require(c.minEffect >= 0 && std::isfinite(c.minEffect) && std::isfinite(c.threshold),
+            "min_effect or threshold");
+    require(claims::isTwoSample(c.test) == (c.kind == Kind::compare), "a test that does not fit the kind");
+  }
+  return 0;
+}
+
+int fuzzSensitivity(const std::uint8_t* data, std::size_t size) {
+  const std::string path = scratchFile("sensitivity.toml", asText(data, size));
+  std::optional<study::SensitivityPlan> p;
+  if (!accepts([&] { p = study::loadSensitivityPlan(path, studyContext()); })) return 0;
+  require(!p->readings.empty(), "a sensitivity plan without readings");
+  for (const auto& r : p->readings)
+    require(!r.id.empty() && !r.sets.empty() && !r.label.empty() &&
+                r.label.find_first_of("\r\n") == std::string::npos,
+            "a reading without id, sets or a one-line label");
+  return 0;
+}
+
+int fuzzRobustness(const std::uint8_t* data, std::size_t size) {
+  static const claims::ClaimsFile claimsFile = claims::readClaimsFile(specDir() + "/claims.toml");
+  const std::string path = scratchFile("robustness.toml", asText(data, size));
+  std::optional<study::RobustnessPlan> p;
+  if (!accepts([&] { p = study::loadRobustnessPlan(path, claimsFile, {"M1", "M2", "M3"}); })) return 0;
+  require(validRange(p->seeds), "a robustness plan's seed range out of its bounds");
+  for (const auto& d : p->derivations)
+    require(!d.claim.empty() && (d.maze == "M1" || d.maze == "M2" || d.maze == "M3"),
+            "a derivation of no claim or maze");
+  return 0;
+}
+
+}  // namespace twofacets::fuzz

@@ -5,6 +5,7 @@
 #include <new>
 #include <sstream>
 
+#include "config/toml_nesting.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 
@@ -90,6 +91,7 @@ toml::value parseTomlFile(const std::string& path, const std::string& openError)
   // Only a missing file gets the caller's message; the others say what the path is.
   const auto bytes = readFileIfPresent(path, kSpecFileLimit);
   if (!bytes) throw InputError(openError);
+  checkTomlNesting(*bytes, path);  // before toml11, which would overflow the stack
   std::istringstream in(*bytes);
   toml::value root;
   try {

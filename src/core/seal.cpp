@@ -127,7 +127,13 @@ std::string sealJson(nlohmann::ordered_json document) {
 nlohmann::ordered_json unsealJson(std::string_view text, const std::string& origin) {
   nlohmann::ordered_json j;
   try {
-    j = nlohmann::ordered_json::parse(text);
+    // Refused while parsing: the dump below recurses once a level, and 400 kB of '[' overflowed
+    // the stack (tests/data/fuzz/seal/deep_json). Manifests nest 4 deep.
+    using Json = nlohmann::ordered_json;
+    j = Json::parse(text, [&](int depth, Json::parse_event_t, Json&) {
+      if (depth > 64) throw InputError(origin + ": nested more than 64 deep (not a manifest)");
+      return true;
+    });
   } catch (const nlohmann::json::exception& e) {
     const std::string what = e.what();
     throw InputError(origin + ": not JSON (cut short or edited?): " + what.substr(0, what.find('\n')));

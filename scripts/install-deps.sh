@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian packages twofacets needs, only those missing; safe to run repeatedly.
-# Usage: scripts/install-deps.sh [build|report]        install what the profile needs
-#        scripts/install-deps.sh --list [build|report] print the profile's packages, one a line
+# Usage: scripts/install-deps.sh [build|report|fuzz]        install what the profile needs
+#        scripts/install-deps.sh --list [build|report|fuzz] print the profile's packages, one a line
 #   build  (default) compiler, CMake and the C++ libraries; enough for the tests but the report's
 #   report build plus gnuplot (cairolatex terminal), pdflatex with the packages report.tex
 #          loads, and pdftotext/pdftoppm for the report's tests
+#   fuzz   build plus clang-14 and its libFuzzer/sanitizer runtimes (make -f Makefile.paper fuzz);
+#          the sanitizer build (make ... sanitize) needs only build (g++ brings libasan, libubsan)
 set -euo pipefail
 list=0
 if [ "${1:-}" = "--list" ]; then list=1; shift; fi
@@ -20,7 +22,9 @@ case $profile in
   # texlive-fonts-recommended: the scalable fonts pdflatex embeds.
   report) pkgs+=(gnuplot-nox texlive-latex-base texlive-latex-recommended
                  texlive-latex-extra texlive-fonts-recommended lmodern poppler-utils) ;;
-  *) echo "install-deps.sh: unknown profile '$profile' (build|report)" >&2; exit 2 ;;
+  # llvm-14: llvm-symbolizer, so that a finding's stack names files and lines.
+  fuzz) pkgs+=(clang-14 libclang-rt-14-dev llvm-14) ;;
+  *) echo "install-deps.sh: unknown profile '$profile' (build|report|fuzz)" >&2; exit 2 ;;
 esac
 if [ $list -eq 1 ]; then printf '%s\n' "${pkgs[@]}"; exit 0; fi
 missing=()

@@ -95,7 +95,10 @@ int fuzzCsv(const std::uint8_t* data, std::size_t size) {
   // What was read, written back field by field as the studies write, reads back the same.
   std::string written;
   for (const auto& r : records) {
-    for (std::size_t i = 0; i < r.size(); ++i) written += (i ? "," : "") + study::csvField(r[i]);
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (i > 0) written += ',';
+      written += study::csvField(r[i]);
+    }
     written += '\n';
   }
   std::vector<std::vector<std::string>> again;

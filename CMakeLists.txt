@@ -23,12 +23,8 @@ endif()
 if(TWOFACETS_BUILD_TESTS)
   enable_testing()
   include(cmake/testing.cmake)
-  add_subdirectory(tests)
-  add_subdirectory(property)
-  add_subdirectory(perf_tests)
-  add_subdirectory(stats_tests)
-  add_subdirectory(reproduce)
-  add_subdirectory(report)
+  add_subdirectory(tests)     # every GoogleTest suite and test script, by area (tests/CMakeLists.txt)
+  add_subdirectory(property)  # the RapidCheck properties
 endif()
 
 # Fuzz targets (issue 17): their library and replay test in every build, the libFuzzer

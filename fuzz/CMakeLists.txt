@@ -1,5 +1,5 @@
 # The fuzz targets (fuzz/targets.hpp) are a library every build has, so that
-# tests/fuzz_replay_test.cpp replays their seed corpora and regression inputs in the normal test
+# tests/fuzz/fuzz_replay_test.cpp replays their seed corpora and regression inputs in the normal test
 # run and in the sanitizer build. With TWOFACETS_FUZZ (clang), one libFuzzer executable per
 # target: `make -f Makefile.paper fuzz` (fuzz/run.sh) runs them.
 include(target_list.cmake)
@@ -12,7 +12,7 @@ target_link_libraries(twofacets_fuzz_targets PUBLIC twofacets::core
                       PRIVATE nlohmann_json::nlohmann_json twofacets::warnings)
 target_compile_definitions(twofacets_fuzz_targets PRIVATE
   TWOFACETS_FUZZ_SPEC_DIR="${PROJECT_SOURCE_DIR}/spec"
-  TWOFACETS_FUZZ_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
+  TWOFACETS_FUZZ_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 
 # Copied at every build (a few dozen small files), so the corpora follow the spec and the data.
 set(TWOFACETS_FUZZ_CORPUS_DIR ${CMAKE_CURRENT_BINARY_DIR}/corpus)
@@ -38,7 +38,7 @@ if(TWOFACETS_FUZZ)
 endif()
 
 if(TWOFACETS_BUILD_TESTS)
-  twofacets_add_test(fuzz_replay_test unit ${PROJECT_SOURCE_DIR}/tests/fuzz_replay_test.cpp)
+  twofacets_add_test(fuzz_replay_test unit ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_replay_test.cpp)
   list(JOIN TWOFACETS_FUZZ_TARGETS "," names)
   target_link_libraries(fuzz_replay_test PRIVATE twofacets_fuzz_targets)
   target_compile_definitions(fuzz_replay_test PRIVATE

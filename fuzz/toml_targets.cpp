@@ -28,7 +28,7 @@ const study::StudyContext& studyContext() {
     c.specDir = specDir();
     // The test plan's two pairs, not the figures' ten: every reading resolves every pair, and
     // with ten the real sensitivity.toml takes longer than the fuzzer's -timeout under ASan.
-    c.plan = loadPlan(reproduceDir() + "/tests/tiny.toml", c.specDir);
+    c.plan = loadPlan(testDataDir() + "/plans/tiny.toml", c.specDir);
     return c;
   }();
   return ctx;

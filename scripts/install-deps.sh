@@ -11,7 +11,7 @@ set -euo pipefail
 list=0
 if [ "${1:-}" = "--list" ]; then list=1; shift; fi
 profile=${1:-build}
-# libarmadillo-dev: the statistics tests' independent oracle (stats_tests/armadillo_oracle_test.cpp).
+# libarmadillo-dev: the statistics tests' independent oracle (tests/stats/armadillo_oracle_test.cpp).
 pkgs=(build-essential cmake pkg-config git
       libeigen3-dev libboost-dev libarmadillo-dev
       libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev

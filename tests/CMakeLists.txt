@@ -1,29 +1,78 @@
-# Unit tests (ctest -L unit): one GoogleTest executable per area, a golden-trace test with
-# fixtures in data/golden, and the command-line tests in cli_test.sh.
-set(TWOFACETS_UNIT_TESTS
-  rng maze optimal constraints environment boltzmann temperature q_update recency
-  detector statistics settings params runner sweep output golden spec_register)
-foreach(area IN LISTS TWOFACETS_UNIT_TESTS)
-  twofacets_add_test(${area}_test unit ${area}_test.cpp)
-  target_include_directories(${area}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-endforeach()
-target_link_libraries(output_test PRIVATE nlohmann_json::nlohmann_json)
-# The studies of issue 4 items 6-7: the maze generator and src/study's parts.
-foreach(area IN ITEMS generate study)
-  twofacets_add_test(${area}_test unit ${area}_test.cpp)
-  target_include_directories(${area}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Every test of the project but the RapidCheck properties (property/), by area of src/: one
+# GoogleTest executable per suite, the command-line and end-to-end scripts beside them. Labels:
+# unit (each area and the command-line tests), reproduce (sweep, merge, the studies, the
+# integrity of intermediate files), report (the PDF). Test data: tests/data (golden traces,
+# fuzz regressions, the claims engine's synthetic results and claims files, small plans).
+
+# twofacets_area_tests(AREA LABEL SUITE...): AREA/SUITE_test.cpp as the executable SUITE_test.
+function(twofacets_area_tests area label)
+  foreach(suite IN LISTS ARGN)
+    twofacets_add_test(${suite}_test ${label} ${area}/${suite}_test.cpp)
+  endforeach()
+endfunction()
+
+twofacets_area_tests(core unit rng seal staged_files)
+twofacets_area_tests(maze unit maze optimal constraints generate)
+twofacets_area_tests(env unit environment)
+# boltzmann_screen: the screened Boltzmann choice never returns an action the literal code
+# would not (spec B1); reference_runner: the optimised runner and the literal reading of
+# src/run/reference_runner.cpp agree bit for bit (docs/performance.md).
+twofacets_area_tests(explore unit boltzmann recency boltzmann_screen)
+twofacets_area_tests(learn unit q_update temperature)
+twofacets_area_tests(detect unit detector statistics)
+twofacets_area_tests(config unit settings params spec_register)
+twofacets_area_tests(run unit runner sweep output golden reference_runner)
+twofacets_area_tests(study unit study)
+foreach(suite IN ITEMS seal staged_files output study)
+  target_link_libraries(${suite}_test PRIVATE nlohmann_json::nlohmann_json)  # sealed manifests
 endforeach()
 
-add_test(NAME cli_test
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:twofacets>
-                 ${PROJECT_SOURCE_DIR}/spec)
-set_tests_properties(cli_test PROPERTIES LABELS unit TIMEOUT 120)
-# Intermediate-file integrity (spec/algorithms.md O5-O8): seals, staged commits, folder locks.
-foreach(area IN ITEMS seal staged_files)
-  twofacets_add_test(${area}_test unit ${area}_test.cpp)
-  target_link_libraries(${area}_test PRIVATE nlohmann_json::nlohmann_json)
+# src/stats, and against Armadillo as an independent numerical oracle (the only target that
+# links Armadillo; armadillo_oracle_test.cpp says why).
+twofacets_add_test(stats_test unit
+  stats/descriptive_test.cpp stats/t_tests_test.cpp stats/rank_tests_test.cpp stats/holm_test.cpp
+  stats/bootstrap_test.cpp stats/clopper_pearson_test.cpp stats/resampled_location_test.cpp)
+twofacets_add_test(stats_oracle_test unit stats/armadillo_oracle_test.cpp)
+target_link_libraries(stats_oracle_test PRIVATE twofacets::armadillo)
+# src/claims on the synthetic results of data/claims (sealed at test time: fixture_results.hpp).
+twofacets_add_test(claims_test unit
+  claims/claims_file_test.cpp claims/epochs_table_test.cpp claims/per_seed_test.cpp claims/verdict_test.cpp
+  claims/power_aa_test.cpp claims/curves_test.cpp)
+target_link_libraries(claims_test PRIVATE nlohmann_json::nlohmann_json)
+
+# The reproduction (ctest -L reproduce): the chunk partition, shards and checks, the plan
+# reader, sweep/merge as library calls, the studies' plans; they use data/plans/tiny.toml (2
+# pairs, 20 seeds, 3 seeds a chunk) or the figures' plan with its test_seeds.
+foreach(suite IN ITEMS chunks plan sweep_merge studies)
+  twofacets_add_test(reproduce_${suite}_test reproduce reproduce/${suite}_test.cpp)
+  target_compile_definitions(reproduce_${suite}_test PRIVATE
+    TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
 endforeach()
+target_link_libraries(reproduce_sweep_merge_test PRIVATE nlohmann_json::nlohmann_json)
+
 # Test-only: hand-written results fixtures sealed as the suite writes them (fixture_results.hpp).
 add_executable(twofacets_seal_fixtures tools/seal_fixtures.cpp)
 target_link_libraries(twofacets_seal_fixtures PRIVATE twofacets::core nlohmann_json::nlohmann_json
                       twofacets::warnings twofacets_test_support)
+
+# twofacets_script_test(NAME LABEL TIMEOUT SCRIPT ARGS...): a bash script as one test.
+function(twofacets_script_test name label timeout script)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+endfunction()
+set(spec ${PROJECT_SOURCE_DIR}/spec)
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(repro ${PROJECT_SOURCE_DIR}/reproduce)
+# `run`'s outputs and every malformed input (exit 2, one line); claims, aa, curves on the
+# synthetic results and their refusal of damaged results.
+twofacets_script_test(cli_test unit 120 cli/cli_test.sh $<TARGET_FILE:twofacets> ${spec})
+twofacets_script_test(stats_cli_test unit 120 cli/stats_cli_test.sh $<TARGET_FILE:twofacets> ${data}/claims ${spec}
+                      $<TARGET_FILE:twofacets_seal_fixtures>)
+# sweep, merge, shards, resumption; the studies end to end; intermediate files that cannot be
+# silently wrong (spec/algorithms.md O3-O8).
+twofacets_script_test(reproduce_sweep_test reproduce 300 reproduce/sweep_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
+twofacets_script_test(reproduce_studies_cli_test reproduce 300 reproduce/studies_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
+twofacets_script_test(reproduce_integrity_test reproduce 300 reproduce/integrity_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
+# The report: Makefile.paper at a small seed count into temporary folders with this build's
+# binary, the PDF checked with pdftotext. Needs the report profile of scripts/install-deps.sh.
+twofacets_script_test(report_pdf_test report 900 report/report_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

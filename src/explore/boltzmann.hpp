@@ -29,8 +29,9 @@ int sampleBoltzmann(std::span<const double, kActions> q, double t, Rng& rng);
 // ---------------------------------------------------------------------------------------------
 // B1 for the hot loop. Everything below gives the same weights, the same draw and the same
 // action as boltzmannWeights and sampleBoltzmann for every input, bit for bit; it only does
-// less work around the same floating-point operations (perf_tests/ checks it on random and
-// edge-case rows, and against the literal runner):
+// less work around the same floating-point operations (tests/explore/boltzmann_screen_test
+// checks it on random and edge-case rows, tests/run/reference_runner_test against the literal
+// runner):
 // - every exp is std::exp on the literal code's argument, so the weights are the literal ones
 //   with whatever libm the build uses;
 // - M is found by the same comparisons as std::max_element; the weight of the first maximum is

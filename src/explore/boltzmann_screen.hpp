@@ -42,7 +42,7 @@ using D4 = double __attribute__((vector_size(32)));
 // (remainder at most (ln2 / 2)^6 / 720 * 2^(1/2) < 3.4e-6), times 2^k built in the exponent
 // bits. With the rounding of y to float (at most 115 * 2^-24 * ln2 = 4.8e-6 relative) and of the
 // evaluation (< 5e-7), the relative error against e^x, x = y / log2(e), is below 8.7e-6 <
-// kScreenWeightError (perf_tests/boltzmann_screen_test measures it).
+// kScreenWeightError (tests/explore/boltzmann_screen_test measures it).
 [[gnu::always_inline]] inline F4 exp2Approx(F4 y) {
   // Whole-vector constants, so that each is one memory operand rather than a broadcast.
   constexpr F4 magic{12582912.0f, 12582912.0f, 12582912.0f, 12582912.0f};  // 1.5 * 2^23

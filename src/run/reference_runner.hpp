@@ -1,6 +1,6 @@
 #pragma once
 // The literal reading of P1-P3 (spec/algorithms.md), kept as the reference the fast runSeed
-// (run/runner.hpp) is checked against (perf_tests/reference_runner_test.cpp). It does the
+// (run/runner.hpp) is checked against (tests/run/reference_runner_test.cpp). It does the
 // slow, obvious thing at every step:
 // - the Boltzmann draw is sampleBoltzmann (the rule's code, exp of every action);
 // - recency is the full RecencyTable, every pair touched every step (X2) and every epoch (X3);

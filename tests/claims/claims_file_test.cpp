@@ -30,7 +30,7 @@ std::string compareClaim(const std::string& extra = "") {
 }
 
 TEST(ClaimsFile, ReadsEveryKindOfClaim) {
-  const auto f = readClaimsFile(test::dataPath("claims_example.toml"));
+  const auto f = readClaimsFile(test::dataPath("claims/claims_example.toml"));
   EXPECT_EQ(f.family.alpha, 0.05);
   EXPECT_EQ(f.family.bootstrap, 1000u);
   ASSERT_EQ(f.claims.size(), 5u);

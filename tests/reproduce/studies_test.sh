@@ -3,11 +3,12 @@
 # at 5 seeds and 2 triples: the tables' formats, the default reading equal to `twofacets claims`
 # on a sweep, resumption (nothing recomputed, same bytes), --threads invariance, and one-line
 # errors with exit status 2 for bad flags and plan entries.
-# Usage: studies_test.sh TWOFACETS SPEC_DIR REPRODUCE_DIR
+# Usage: studies_test.sh TWOFACETS SPEC_DIR REPRODUCE_DIR DATA_DIR (tests/data)
 set -u
 BIN=$(realpath "$1")
 SPEC=$(realpath "$2")
 REPRO=$(realpath "$3")
+DATA=$(realpath "$4")
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK" || exit 1
@@ -19,7 +20,7 @@ fail() {
 ok() { echo "ok: $*"; }
 
 COMMON=(--figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --seeds 0-4 --power-replicates 100)
-sens() { "$BIN" sensitivity --plan "$REPRO/tests/tiny_sensitivity.toml" "${COMMON[@]}" "$@"; }
+sens() { "$BIN" sensitivity --plan "$DATA/plans/tiny_sensitivity.toml" "${COMMON[@]}" "$@"; }
 robust() { "$BIN" robustness --plan "$REPRO/robustness.toml" "${COMMON[@]}" --triples 2 "$@"; }
 
 # expect_error PATTERN WHAT command...: exit status 2 and one line on stderr matching PATTERN.
@@ -91,7 +92,7 @@ ok "sensitivity tables identical across --threads"
 
 # Errors.
 expect_error '^twofacets: --threads -1: must be from 0 to 1024' "bad --threads" sens --out e1 --threads -1
-expect_error '^twofacets: --seeds' "bad --seeds" "$BIN" sensitivity --plan "$REPRO/tests/tiny_sensitivity.toml" \
+expect_error '^twofacets: --seeds' "bad --seeds" "$BIN" sensitivity --plan "$DATA/plans/tiny_sensitivity.toml" \
   --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out e1 --seeds 9-2
 printf '[[reading]]\nid = "A1-x"\nambiguity = "A1"\nlabel = "l"\nset = ["temperature.reset=sometimes"]\n' >bad.toml
 expect_error '^twofacets: bad.toml:[0-9]+:[0-9]+: reading A1-x' "bad value in a reading" \

@@ -31,7 +31,7 @@ Evaluation evaluate(const std::string& claimsFile, int threads = 1) {
   o.rootSeed = 2006;
   o.powerReplicates = 200;
   o.threads = threads;
-  return evaluateClaims(readClaimsFile(test::dataPath(claimsFile)), test::sealedResults(), o);
+  return evaluateClaims(readClaimsFile(test::dataPath(std::string("claims/") + claimsFile)), test::sealedResults(), o);
 }
 
 TEST(Verdict, EachVerdictOnSyntheticResults) {

@@ -36,7 +36,7 @@ inline const std::string& sealedResults() {
               ("twofacets_claims_results_" + std::to_string(::getpid())))
                  .string();
       std::filesystem::remove_all(path);
-      twofacets::test::sealFixtureResults(dataPath("results"), path);
+      twofacets::test::sealFixtureResults(dataPath("claims/results"), path);
     }
     ~Folder() {
       std::error_code ec;

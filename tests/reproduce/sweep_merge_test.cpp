@@ -24,7 +24,7 @@ namespace twofacets {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kTiny = std::string(TWOFACETS_REPRODUCE_DIR) + "/tests/tiny.toml";
+const std::string kTiny = std::string(TWOFACETS_TEST_DATA_DIR) + "/plans/tiny.toml";
 const std::vector<std::string> kShort{"epoch.count=12", "maze.change_epoch=7"};
 
 std::string readFile(const fs::path& p) {

@@ -3,12 +3,13 @@
 # damaged, mixed or relabelled chunk is refused by merge with one line naming it, and computed
 # again by a resumed sweep; folders of two settings never mix; a second writer is refused; a
 # command that writes several files writes all or none. Each case failed on the code before
-# the seals (commit f45a59b). Usage: integrity_test.sh TWOFACETS SPEC_DIR REPRODUCE_DIR
+# the seals (commit f45a59b). Usage: integrity_test.sh TWOFACETS SPEC_DIR REPRODUCE_DIR DATA_DIR
 set -u
 BIN=$(realpath "$1")
 SPEC=$(realpath "$2")
 REPRO=$(realpath "$3")
-PLAN=$REPRO/tests/tiny.toml
+DATA=$(realpath "$4")
+PLAN=$DATA/plans/tiny.toml
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK" || exit 1

@@ -5,12 +5,13 @@
 # writes; merge must refuse (exit 2, one line naming the pair and the seed, or the chunk whose
 # seal is broken) a missing, duplicated, extra or short seed. tests/integrity_test.sh has the
 # cases of damaged and mixed files, locks and interrupted writes.
-# Usage: sweep_test.sh TWOFACETS SPEC_DIR REPRODUCE_DIR
+# Usage: sweep_test.sh TWOFACETS SPEC_DIR REPRODUCE_DIR DATA_DIR (tests/data)
 set -u
 BIN=$(realpath "$1")
 SPEC=$(realpath "$2")
 REPRO=$(realpath "$3")
-PLAN=$REPRO/tests/tiny.toml
+DATA=$(realpath "$4")
+PLAN=$DATA/plans/tiny.toml
 FIGURES=$REPRO/figures.toml
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT

@@ -10,6 +10,9 @@ if [ $# -lt 2 ]; then echo "usage: fuzz/run.sh BUILD SECONDS [TARGET...]" >&2; e
 build=$(cd "$1" && pwd) || exit 2
 seconds=$2
 shift 2
+# A fixed seed by default, so that a CI round mutates the same way each time (the inputs it
+# reaches still depend on the machine's speed); FUZZ_SEED=0 lets libFuzzer pick one.
+seed=${FUZZ_SEED:-1}
 src=$(cd "$(dirname "$0")/.." && pwd)
 if [ $# -gt 0 ]; then targets=("$@"); else mapfile -t targets < "$build/fuzz/targets.txt"; fi
 work=$(mktemp -d "${TMPDIR:-/tmp}/twofacets-fuzz-run.XXXXXX") || exit 1
@@ -35,15 +38,17 @@ for t in "${targets[@]}"; do
   # The targets' scratch files go to TMPDIR, inside the temporary folder. -max_len: above the
   # largest spec file (claims.toml, 27 kB); without it the 400 kB regression input of seal
   # would make every mutation that long.
-  TMPDIR=$work/tmp/$t "$build/fuzz/fuzz_$t" "$corpus" -max_total_time="$seconds" -timeout=10 \
+  TMPDIR=$work/tmp/$t "$build/fuzz/fuzz_$t" "$corpus" -max_total_time="$seconds" -timeout=10 -seed="$seed" \
     -rss_limit_mb=2048 -max_len=32768 -print_final_stats=1 -artifact_prefix="$findings/" ${dict:+-dict="$dict"} \
     > "$work/$t.log" 2>&1
   status=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$t.log")
   if [ $status -ne 0 ]; then
     failed+=("$t")
-    echo "fuzz $t: FAILED (status $status after ${runs:-?} runs); the log's end:" >&2
-    tail -n 60 "$work/$t.log" >&2
+    echo "fuzz $t: FAILED (status $status after ${runs:-?} runs); the report, then the log's end:" >&2
+    grep -m1 -A40 -E '==ERROR|runtime error|ERROR: libFuzzer|fuzz contract violated' "$work/$t.log" >&2
+    echo "..." >&2
+    tail -n 12 "$work/$t.log" >&2
     ls "$findings"/* 2>/dev/null | sed 's/^/  input: /' >&2
   else
     echo "fuzz $t: ${runs:-?} runs in ${seconds} s, corpus $(ls "$corpus" | wc -l) inputs, no finding"

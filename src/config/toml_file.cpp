@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "config/toml_nesting.hpp"
+#include "config/toml_utf8.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 
@@ -91,6 +92,7 @@ toml::value parseTomlFile(const std::string& path, const std::string& openError)
   // Only a missing file gets the caller's message; the others say what the path is.
   const auto bytes = readFileIfPresent(path, kSpecFileLimit);
   if (!bytes) throw InputError(openError);
+  checkTomlUtf8(*bytes, path);     // before toml11, which would read out of bounds
   checkTomlNesting(*bytes, path);  // before toml11, which would overflow the stack
   std::istringstream in(*bytes);
   toml::value root;

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "claims/power.hpp"
 #include "claims/significance.hpp"
 
 namespace twofacets::claims {
@@ -41,6 +42,27 @@ AaOutcome aaCheck(const Claim& claim, std::span<const double> a, double alpha, s
   o.bound = alpha + 3.0 * o.se;
   o.withinBound = o.rate <= o.bound;
   o.exact = stats::clopperPearson(o.rejections, repeats, 0.95);
+  return o;
+}
+
+AaOutcome knownEffectCheck(const Claim& claim, std::span<const double> population, std::size_t nA, std::size_t nB,
+                           double trueEffect, double alpha, std::size_t trials, double confidence, Rng& rng) {
+  if (population.empty() || nA == 0 || trials == 0) throw std::invalid_argument("a known-effect check needs data");
+  const bool twoSample = isTwoSample(claim.test);
+  const double offset = trueEffect + (twoSample ? 0.0 : claimReference(claim));
+  std::vector<double> sa(nA), sb(twoSample ? nB : 0);
+  AaOutcome o;
+  o.nPerHalf = nA;
+  o.repeats = trials;
+  for (std::size_t r = 0; r < trials; ++r) {
+    for (auto& v : sa) v = population[static_cast<std::size_t>(uniformBelow(rng, population.size()))] + offset;
+    for (auto& v : sb) v = population[static_cast<std::size_t>(uniformBelow(rng, population.size()))];
+    if (boundaryTest(claim, sa, sb).p <= alpha) ++o.rejections;
+  }
+  const double n = static_cast<double>(trials);
+  o.rate = static_cast<double>(o.rejections) / n;
+  o.se = std::sqrt(o.rate * (1.0 - o.rate) / n);
+  o.exact = stats::clopperPearson(o.rejections, trials, confidence);
   return o;
 }
 

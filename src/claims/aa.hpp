@@ -43,4 +43,15 @@ struct AaOutcome {
 // streams) would be invisible, as both halves inherit it.
 AaOutcome aaCheck(const Claim& claim, std::span<const double> a, double alpha, std::size_t repeats, Rng& rng);
 
+// The same check with a known true effect, on fresh samples: `trials` experiments, each with
+// group A of nA values drawn with replacement from `population` and group B of nB values
+// (compare) from it too, A moved by `trueEffect` (on the effect's scale, signed; one sample:
+// A = reference + trueEffect + draws, so the population must be centred on 0, and symmetric
+// for wilcoxon), and the claim's test against the boundary of H0 (boundaryTest, power.hpp) at
+// level alpha. At trueEffect = sign x min_effect its rate is the test's size; beyond it, the
+// power there. `confidence` is that of the Clopper-Pearson interval in `exact`; bound and
+// withinBound are not used (0, false).
+AaOutcome knownEffectCheck(const Claim& claim, std::span<const double> population, std::size_t nA, std::size_t nB,
+                           double trueEffect, double alpha, std::size_t trials, double confidence, Rng& rng);
+
 }  // namespace twofacets::claims

@@ -3,6 +3,7 @@
 // family of claims tested together.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct Claim {
   Direction direction = Direction::greater;
   double threshold = 0.0;  // kind = threshold only
   double minEffect = 0.0;  // >= 0, applied in the claimed direction
+  // The effect the paper's text states or implies, on the scale of the claim's effect (signed,
+  // beyond min_effect in the claimed direction); absent where it states only a direction.
+  std::optional<double> paperEffect;
   Test test = Test::welch;
   // summary = adaptation_epoch only
   int optimalSteps = 0;

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "config/toml_file.hpp"
+#include "run/format.hpp"
 #include "run/output.hpp"
 
 namespace twofacets::claims {
@@ -122,7 +123,7 @@ Claim readClaim(const toml::value& v, const std::string& file, std::size_t index
   if (v.contains("id") && v.at("id").is_string()) context = "claim " + v.at("id").as_string().str + ": ";
   const Table t(v, file, context,
                 {"id", "figure", "section", "quote", "statement", "scenario", "metric", "summary",
-                 "windows", "kind", "agents", "direction", "threshold", "min_effect", "test",
+                 "windows", "kind", "agents", "direction", "threshold", "min_effect", "paper_effect", "test",
                  "test_reason", "optimal_steps", "tolerance", "run_length"});
   Claim c;
   c.where = t.location();
@@ -172,6 +173,14 @@ Claim readClaim(const toml::value& v, const std::string& file, std::size_t index
   if (t.has("min_effect")) {
     c.minEffect = t.number("min_effect");
     if (c.minEffect < 0.0) t.fail(t.at("min_effect"), "min_effect must be >= 0 (it applies in the claimed direction)");
+  }
+  if (t.has("paper_effect")) {
+    const double e = t.number("paper_effect");
+    if (!(stats::directionSign(c.direction) * e > c.minEffect))
+      t.fail(t.at("paper_effect"), "paper_effect must lie beyond min_effect in the claimed direction (" +
+                                       std::string(c.direction == Direction::greater ? "> " : "< -") +
+                                       formatDouble(c.minEffect) + ")");
+    c.paperEffect = e;
   }
   if (c.kind == Kind::compare) {
     c.test = t.choice("test", {"welch", "mann-whitney"}) == "welch" ? Test::welch : Test::mannWhitney;

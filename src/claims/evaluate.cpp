@@ -1,6 +1,7 @@
 #include "claims/evaluate.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <iterator>
 
@@ -111,10 +112,19 @@ ClaimResult evaluateClaim(const Claim& claim, std::vector<GroupSummary> groups, 
   r.ci = stats::percentileInterval(replicates, family.confidence);
 
   Rng powerRng = makeStream(options.rootSeed, "claims", claim.id, 1);
-  r.power = simulatePower(claim, a, b, family.alpha, options.powerReplicates, powerRng);
+  r.power = analysePower(claim, a, b, family.alpha, options.powerReplicates, powerRng, options.mde);
+  r.paperEffectStated = claim.paperEffect.has_value();
+  r.paperEffect = claim.paperEffect.value_or(r.power.alternative);
   r.pAdjusted = r.test.p;
   r.verdict = decideVerdict(r.pAdjusted, family.alpha, r.ci, claim.minEffect, claim.direction);
   return r;
+}
+
+const char* informativeText(const ClaimResult& r) {
+  if (r.verdict == Verdict::reproduced) return "n/a";
+  if (std::isnan(r.power.mde)) return "not computed";
+  const double sign = stats::directionSign(r.claim.direction);
+  return sign * r.power.mde < sign * r.paperEffect ? "yes" : "no";
 }
 
 Evaluation evaluateClaims(const ClaimsFile& file, const std::string& resultsDir, const EvaluateOptions& options) {

@@ -52,12 +52,22 @@ struct ClaimResult {
   stats::BootstrapInterval ci;
   double pAdjusted = 1.0;
   Verdict verdict = Verdict::inconclusive;
-  PowerEstimate power;
+  PowerAnalysis power;  // at the stated alternative, and the MDE (spec/claims.md)
+  // The paper's effect on the effect's scale: claim.paperEffect, or the stated alternative
+  // where the paper gives only a direction; and whether a claim that is not reproduced is
+  // informative about it (MDE strictly below it in the claimed direction).
+  double paperEffect = 0.0;
+  bool paperEffectStated = false;
 };
+
+// "yes" / "no" for a claim not reproduced or inconclusive ("not computed" without an MDE),
+// "n/a" for a reproduced one.
+const char* informativeText(const ClaimResult& r);
 
 struct EvaluateOptions {
   std::uint64_t rootSeed = 0;
   std::size_t powerReplicates = 2000;
+  bool mde = true;  // false: the power at the stated alternative only (one test per replicate)
   int threads = 1;  // claims run in parallel; every claim has its own streams
 };
 

@@ -100,15 +100,18 @@ std::string claimsCsv(const Evaluation& ev) {
     out += r.claim.id + "," + csvQuote(r.claim.statement) + "," + verdictName(r.verdict) + ",";
     out += number(r.test.statistic) + "," + number(r.test.p) + "," + number(r.pAdjusted) + ",";
     out += number(r.effect) + "," + number(r.ci.low) + "," + number(r.ci.high) + ",";
-    out += std::to_string(r.groups[0].values.size()) + "," + number(r.power.power) + "\n";
+    out += std::to_string(r.groups[0].values.size()) + "," + number(r.power.atAlternative.power) + ",";
+    out += number(r.power.alternative) + "," + number(r.power.mde) + "," + number(r.paperEffect) + ",";
+    out += std::string(informativeText(r)) + "\n";
   }
   return sealCsv(std::move(out), evaluationInputs(ev));
 }
 
 std::string evaluationInputs(const Evaluation& ev) {
   InputsHash h;
-  h.add("format", "twofacets claims v1").add("claims_sha256", ev.file.sha256);
+  h.add("format", "twofacets claims v2").add("claims_sha256", ev.file.sha256);
   h.add("root_seed", std::to_string(ev.options.rootSeed)).add("power_replicates", std::to_string(ev.options.powerReplicates));
+  h.add("mde", ev.options.mde ? "computed" : "not computed");
   for (const auto& [path, sha] : ev.inputHashes) h.add("epochs_sha256", sha);
   return h.hex();
 }
@@ -193,13 +196,32 @@ std::string claimsJson(const Evaluation& ev) {
                    {"interval", "stratified percentile bootstrap over seeds, each agent's seeds resampled "
                                 "independently, " + std::to_string(fam.bootstrap) + " replicates"},
                    {"stream", "makeStream(root_seed, \"claims\", \"" + c.id + "\", 0)"}};
-    x["power"] = {{"value", r.power.power},
-                  {"rejections", r.power.rejections},
-                  {"replicates", r.power.replicates},
-                  {"definition", "probability that the test rejects at the unadjusted level alpha = " +
-                                     number(fam.alpha) + " when the true effect equals min_effect = " +
-                                     number(c.minEffect) + ", by resampling the centred per-seed summaries"},
-                  {"stream", "makeStream(root_seed, \"claims\", \"" + c.id + "\", 1)"}};
+    const auto& pw = r.power;
+    x["power"] = {
+        {"value", pw.atAlternative.power},
+        {"rejections", pw.atAlternative.rejections},
+        {"replicates", pw.atAlternative.replicates},
+        {"per_seed_sd", pw.sd},
+        {"alternative", pw.alternative},
+        {"alternative_rule",
+         pw.sd > 0.0 ? "min_effect + " + number(kStandardisedAlternative) + " x per-seed sd, in the claimed direction"
+                     : std::string("min_effect + a negligible excess (per-seed sd 0: every excess gives the same power)")},
+        {"level", "unadjusted alpha = " + number(fam.alpha)},
+        {"definition", "probability that the claim's test against the boundary min_effect = " + number(c.minEffect) +
+                           " rejects at the unadjusted level alpha when the true effect is the alternative, by "
+                           "resampling the centred per-seed summaries (spec/claims.md)"},
+        {"mde", jnumber(pw.mde)},
+        {"mde_text", std::isnan(pw.mde) ? std::string("not computed") : number(pw.mde)},
+        {"mde_tolerance", pw.mdeTolerance},
+        {"mde_definition", "smallest true effect (from 0, signed like the effect) at which that test rejects with "
+                           "probability >= " + number(kMdePower) + ": the " + number(kMdePower) +
+                           " quantile of the replicates' critical effects, same resamples (common random numbers)"},
+        {"tests_run", pw.testsRun},
+        {"stream", "makeStream(root_seed, \"claims\", \"" + c.id + "\", 1)"}};
+    x["paper_effect"] = {{"value", r.paperEffect},
+                         {"source", r.paperEffectStated ? "spec/claims.toml paper_effect (the paper's text)"
+                                                        : "the stated alternative (the paper states only a direction)"},
+                         {"informative", informativeText(r)}};
     x["verdict"] = verdictName(r.verdict);
     list.push_back(x);
   }

@@ -51,6 +51,14 @@ TEST(ClaimsFile, ReadsEveryKindOfClaim) {
   EXPECT_EQ(f.claims[3].metric, Metric::capped);
 }
 
+TEST(ClaimsFile, PaperEffectIsOptionalAndSigned) {
+  const auto path = writeTemp("paper.toml", kFamily + compareClaim("min_effect = 1.0\npaper_effect = -4.0\n"));
+  const auto f = readClaimsFile(path);
+  ASSERT_TRUE(f.claims[0].paperEffect.has_value());
+  EXPECT_EQ(*f.claims[0].paperEffect, -4.0);
+  EXPECT_FALSE(readClaimsFile(writeTemp("plain.toml", kFamily + compareClaim())).claims[0].paperEffect.has_value());
+}
+
 TEST(ClaimsFile, UnknownKeyNamesItsLine) {
   const auto path = writeTemp("unknown.toml", kFamily + compareClaim("colour = \"red\"\n"));
   const auto msg = inputErrorOf([&] { readClaimsFile(path); });
@@ -77,6 +85,9 @@ TEST(ClaimsFile, BadValuesNameTheirLocation) {
       {"", "agents = [\"a\", \"b\"]", "agents = [\"a\"]", "kind 'compare' needs 2 agents, got 1"},
       {"threshold = 3.0\n", "", "", "key 'threshold' applies to kind 'threshold' only"},
       {"min_effect = -1.0\n", "", "", "min_effect must be >= 0"},
+      {"min_effect = 1.0\npaper_effect = -0.5\n", "", "", ":18:16: claim C1: paper_effect must lie beyond min_effect"},
+      {"paper_effect = 2.0\n", "", "", "paper_effect must lie beyond min_effect in the claimed direction (< -0)"},
+      {"paper_effect = \"big\"\n", "", "", "key 'paper_effect' must be a number"},
       {"run_length = 5\n", "", "", "applies to summary 'adaptation_epoch' only"},
       {"", "scenario = \"S1\"", "scenario = \"S3\"", "key 'scenario' must be one of S1, S2"},
       {"", "metric = \"steps\"", "metric = 3", "key 'metric' must be a string"},

@@ -44,7 +44,11 @@ TEST(Verdict, EachVerdictOnSyntheticResults) {
   EXPECT_GT(r.ci.low, 5.0);
   EXPECT_LT(r.pAdjusted, 1e-10);
   EXPECT_EQ(r.groups[0].values.size(), 20u);
-  EXPECT_EQ(r.power.power, 1.0);
+  // At min_effect + 0.5 s, tested against the boundary 5 with 20 seeds: neither the size nor 1.
+  EXPECT_GT(r.power.atAlternative.power, 0.2);
+  EXPECT_LT(r.power.atAlternative.power, 0.95);
+  EXPECT_GT(r.power.mde, 5.0);  // beyond min_effect 5, in its own units
+  EXPECT_LT(r.power.mde, r.effect);
   EXPECT_EQ(ev.results[1].verdict, Verdict::notReproduced);  // fast > slow: contradicted
   EXPECT_LT(ev.results[1].ci.high, 0.0);
   EXPECT_NEAR(ev.results[1].test.probabilityOfImprovement, 0.0, 1e-12);

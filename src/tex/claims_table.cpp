@@ -1,5 +1,6 @@
 #include "tex/claims_table.hpp"
 
+#include <cmath>
 #include <map>
 
 #include "core/error.hpp"
@@ -34,6 +35,14 @@ std::string hypothesis(const claims::Claim& c) {
   return std::string(c.direction == claims::Direction::greater ? "$>$ " : "$<$ ") + number(bound);
 }
 
+// claims.csv's informative column in the table's words: yes, no, "--" for a reproduced claim.
+std::string informativeWords(const std::string& where, const std::string& value) {
+  if (value == "yes" || value == "no") return value;
+  if (value == "n/a") return "--";
+  if (value == "not computed") return "?";
+  throw InputError(where + ": informative '" + value + "': expected yes, no, n/a or not computed");
+}
+
 }  // namespace
 
 ClaimsTex claimsTex(const claims::ClaimsFile& claims, const CsvTable& verdicts, const CsvTable* aa) {
@@ -46,6 +55,7 @@ ClaimsTex claimsTex(const claims::ClaimsFile& claims, const CsvTable& verdicts, 
   ClaimsTex out;
   std::map<std::string, int> counts{{"reproduced", 0}, {"not_reproduced", 0}, {"inconclusive", 0}};
   std::size_t seedsMin = 0, seedsMax = 0;
+  int informativeCount = 0, uninformativeCount = 0;
   for (const auto& c : claims.claims) {
     const auto it = byId.find(c.id);
     if (it == byId.end()) throw InputError(verdicts.path + ": no row for claim " + c.id + " of " + claims.path);
@@ -61,19 +71,33 @@ ClaimsTex claimsTex(const claims::ClaimsFile& claims, const CsvTable& verdicts, 
         std::string("[") + number(verdicts.number(r, "ci_low")) + ", " + number(verdicts.number(r, "ci_high")) + "]";
     const std::string p = pValue(verdicts.number(r, "p_adjusted"));
     const std::string power = number(verdicts.number(r, "power"), 2);
+    const double mdeValue = verdicts.number(r, "mde");
+    const std::string mde = std::isinf(mdeValue) ? "none" : number(mdeValue);
+    // The paper's effect, marked where the paper gives only a direction and the stated
+    // alternative stands in for it (spec/claims.md).
+    const std::string paper = number(verdicts.number(r, "paper_effect")) + (c.paperEffect ? "" : "$^\\dagger$");
+    const std::string informative = informativeWords(verdicts.where(r), verdicts.text(r, "informative"));
+    if (informative == "yes") ++informativeCount;
+    if (informative == "no") ++uninformativeCount;
     out.defs += define("verdict", c.id, verdictWords(verdict));
     out.defs += define("effect", c.id, effect + " " + interval);
     out.defs += define("padj", c.id, p);
     out.defs += define("power", c.id, power);
+    out.defs += define("alternative", c.id, number(verdicts.number(r, "alternative")));
+    out.defs += define("mde", c.id, mde);
+    out.defs += define("paper", c.id, paper);
+    out.defs += define("informative", c.id, informative);
     out.defs += define("statement", c.id, escape(verdicts.text(r, "statement")));
     out.table += c.id + " & " + escape(c.figure) + " & " + verdictCell(verdict) + " & " + effect + " " +
-                 interval + " & " + hypothesis(c) + " & " + p + " & " + std::to_string(seeds) + " & " +
-                 power + " \\\\*\n";
-    out.table += std::string("\\multicolumn{8}{@{}p{\\linewidth}@{}}{\\small\\emph{Paper, section ") + escape(c.section) +
+                 interval + " & " + hypothesis(c) + " & " + p + " & " + power + " & " + mde + " & " + paper + " & " +
+                 informative + " \\\\*\n";
+    out.table += std::string("\\multicolumn{10}{@{}p{\\linewidth}@{}}{\\small\\emph{Paper, section ") + escape(c.section) +
                  ":} ``" + escapeQuote(c.quote) + "'' \\emph{Tested (" + escape(claims::testName(c.test)) +
                  "):} " + escape(verdicts.text(r, "statement")) + "}\\\\[2pt]\n";
   }
   for (const auto& [verdict, n] : counts) out.defs += define("count", verdict, std::to_string(n));
+  out.defs += define("count", "informative", std::to_string(informativeCount));
+  out.defs += define("count", "uninformative", std::to_string(uninformativeCount));
   out.defs += define("count", "claims", std::to_string(claims.claims.size()));
   out.defs += define("claims", "seeds", seedsMin == seedsMax ? std::to_string(seedsMin)
                                                              : std::to_string(seedsMin) + "--" + std::to_string(seedsMax));

@@ -10,7 +10,7 @@
 namespace twofacets::tex {
 
 struct ClaimsTex {
-  std::string defs;   // \tfdef{verdict}{C1}{...}, effect, interval, p, seeds, power, counts
+  std::string defs;   // \tfdef{verdict}{C1}{...}, effect, interval, p, power, alternative, mde, paper, informative, counts
   std::string table;  // the longtable rows, two per claim (numbers, then the sentences)
   std::string aa;     // the A-vs-A table rows ("" without aa.csv)
 };

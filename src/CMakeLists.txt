@@ -22,6 +22,7 @@ target_sources(twofacets_core PRIVATE maze/generate.cpp
   study/sensitivity.cpp study/robustness_plan.cpp study/statement_quotes.cpp study/robustness.cpp)  # issue 4 items 6-7
 target_sources(twofacets_core PRIVATE tex/latex.cpp tex/csv_table.cpp tex/claims_table.cpp tex/register_table.cpp
   tex/figures.cpp tex/provenance.cpp tex/findings.cpp tex/studies.cpp)  # the generated report (issue 5)
+target_sources(twofacets_core PRIVATE study/mechanism_probe.cpp)  # the mechanism probe (issue 13 item 3)
 add_dependencies(twofacets_core twofacets_version_info)
 target_compile_features(twofacets_core PUBLIC cxx_std_20)
 target_include_directories(twofacets_core PUBLIC

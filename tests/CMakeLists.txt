@@ -22,7 +22,7 @@ twofacets_area_tests(learn unit q_update temperature)
 twofacets_area_tests(detect unit detector statistics)
 twofacets_area_tests(config unit settings params spec_register toml_utf8)
 twofacets_area_tests(run unit runner sweep output golden reference_runner)
-twofacets_area_tests(study unit study)
+twofacets_area_tests(study unit study mechanism_probe)
 foreach(suite IN ITEMS seal staged_files output study)
   target_link_libraries(${suite}_test PRIVATE nlohmann_json::nlohmann_json)  # sealed manifests
 endforeach()

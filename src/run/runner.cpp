@@ -78,4 +78,18 @@ std::vector<EpochRecord> runSeed(const Scenario& scenario, const AgentParams& ag
   return withLoop<false>(agent, one);
 }
 
+std::vector<EpochRecord> runSeedProbed(const Scenario& scenario, const AgentParams& agent, Rng rng,
+                                       const ChoiceSink& probe) {
+  return withLoop<true>(agent, [&]<class Loop>() {
+    Loop run(scenario, agent, rng, nullptr);
+    run.probeChoices(&probe);
+    StepState h = run.start();
+    do {
+      while (!run.step(h)) {
+      }
+    } while (!run.done(h));
+    return run.take();
+  });
+}
+
 }  // namespace twofacets

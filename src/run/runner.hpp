@@ -1,6 +1,7 @@
 #pragma once
 // P1-P3 (spec/algorithms.md): the epoch loop that composes the pieces. RBE, DAE and RB-DAE are
 // the same loop with the recency bonus and/or the detector switched on (AgentParams).
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -53,9 +54,30 @@ struct StepTrace {
 };
 using TraceSink = std::function<void(const StepTrace&)>;
 
+// Y3 (spec/algorithms.md): the mechanism probe's view of one choice, taken after X1 and before
+// B1's draw, X2 and the update: the row of Q the learner holds and the row Q' = Q + w R that
+// B1 draws from (Q' = Q without the recency bonus), at the temperature of the draw.
+struct ChoiceProbe {
+  int epoch;
+  int state;
+  int action;          // the action B1 chose
+  double temperature;  // the temperature the action was drawn at
+  bool atFloor;        // temperature <= the floor (B2)
+  std::array<double, kActions> q;      // Q(state, .)
+  std::array<double, kActions> drawn;  // Q'(state, .)
+  const Environment* env;              // the maze of this epoch (which moves bump)
+};
+using ChoiceSink = std::function<void(const ChoiceProbe&)>;
+
 // Runs one seed from its own stream. `trace` (optional) sees every step.
 std::vector<EpochRecord> runSeed(const Scenario& scenario, const AgentParams& agent, Rng rng,
                                  const TraceSink* trace = nullptr);
+
+// Y3: runSeed with `probe` called at every choice. It runs the trace build of the loop, whose
+// choices, updates and records are those of runSeed (tests/study/mechanism_probe_test checks them
+// equal); runSeed itself is untouched, so the probe costs the normal run nothing.
+std::vector<EpochRecord> runSeedProbed(const Scenario& scenario, const AgentParams& agent, Rng rng,
+                                       const ChoiceSink& probe);
 
 // P3: sum over the optimal-path cells of weight * |V*(s) - max_a Q(s, a)|.
 double estimationError(const QTable& q, const std::vector<PathCell>& path, const std::vector<double>& vstar);

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "detect/detector.hpp"
@@ -57,6 +58,8 @@ struct StepState {
   const MazePhase* phase;
   Rng rng;  // R1: the seed's stream
 };
+
+struct NoProbe {};  // Y3's probe in a build without the trace: nothing
 
 template <RecencyMode kRecency, DetectorMode kDetector, bool kTrace>
 class SeedLoop {
@@ -105,6 +108,8 @@ class SeedLoop {
     return h;
   }
   bool done(const StepState& h) const { return h.epoch > sp_.epochs; }
+  // Y3: trace builds only (kTrace); `c` sees every choice.
+  void probeChoices(const ChoiceSink* c) requires kTrace { choice_ = c; }
   std::vector<EpochRecord> take() { return std::move(out_); }
 
   // One step of the current epoch (Fig. 7 steps 6-12); ends the epoch at the goal or the cap,
@@ -120,6 +125,17 @@ class SeedLoop {
     double* const qv = q_.q.data();
     const double weight = h.weight;
     const double* row = qv + QTable::pair(s, 0);
+    // Y3: the mechanism probe's view of the choice (trace builds only; the Q row and Q' as B1
+    // sees them, before X2 and the update).
+    [[maybe_unused]] std::conditional_t<kTrace, ChoiceProbe, NoProbe> probe;
+    if constexpr (kTrace) {
+      if (choice_ != nullptr) {
+        probe = {h.epoch, s, -1, t, atFloor(t, h.sched), {}, {}, &h.phase->env};
+        std::memcpy(probe.q.data(), row, sizeof probe.q);
+        if constexpr (kUseRecency) recency_->template addBonus<kScope>(s, row, weight, probe.drawn.data());
+        else probe.drawn = probe.q;
+      }
+    }
     // B1 on Q' = Q + w R (X1), then X2 and B2: Fig. 7 steps 6-7.
     int a;
     [[maybe_unused]] screen::D4 z;  // kAhead: the row of s, clock-free, if haveZ
@@ -157,6 +173,12 @@ class SeedLoop {
       recency_->template chooseCurrent<kScope>(s, a);                    // X2
     } else {
       a = memo_.choose(s, row, t, uniform);  // B1
+    }
+    if constexpr (kTrace) {
+      if (choice_ != nullptr) {
+        probe.action = a;
+        (*choice_)(probe);
+      }
     }
     [[maybe_unused]] const double drawnAt = t;
     t = nextTemperature(t, h.sched);  // B2
@@ -200,7 +222,9 @@ class SeedLoop {
       }
     }
     h.t = t;
-    if constexpr (kTrace) (*trace_)({h.epoch, h.steps, s, a, tr.kind, drawnAt, target, detected});
+    if constexpr (kTrace) {
+      if (trace_ != nullptr) (*trace_)({h.epoch, h.steps, s, a, tr.kind, drawnAt, target, detected});
+    }
     h.s = tr.next;
     const bool reached = tr.kind == StepKind::Goal;
     if (reached || h.steps >= h.cap) [[unlikely]] {
@@ -238,6 +262,8 @@ class SeedLoop {
   const TemperatureSchedule& sched_;
   Rng rng_;  // L1's draws; start() hands it to the StepState
   const TraceSink* trace_;
+  // Y3, trace builds only: without the trace the loop's layout is the one it had before.
+  [[no_unique_address]] std::conditional_t<kTrace, const ChoiceSink*, NoProbe> choice_{};
   std::vector<std::vector<double>> vstar_;
   QTable q_;
   std::optional<Recency> recency_;

@@ -242,6 +242,9 @@ PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const 
   options.rootSeed = ctx.rootSeed;
   options.powerReplicates = ctx.powerReplicates;
   options.threads = ctx.threads;
+  // The studies report verdict counts and the power at the stated alternative, not the MDE:
+  // skipping its search keeps a point's claims at one test per power replicate (issue 13).
+  options.mde = false;
   const auto ev = claims::evaluateClaims(point.claims, cache, options);
   writeFileAtomic(claims::sidecarPath(csvPath), claims::claimsJson(ev));
   writeFileAtomic(csvPath, claims::claimsCsv(ev));
@@ -264,7 +267,9 @@ std::vector<ClaimRow> readClaimRows(const std::string& path) {
   std::vector<ClaimRow> rows;
   for (std::size_t i = 1; i < records.size(); ++i) {
     const auto& r = records[i];
-    if (r.size() != 11) throw InputError(path + ": record " + std::to_string(i + 1) + " has " + std::to_string(r.size()) + " fields, expected 11");
+    if (r.size() != records.front().size())
+      throw InputError(path + ": record " + std::to_string(i + 1) + " has " + std::to_string(r.size()) + " fields, expected " +
+                       std::to_string(records.front().size()));
     rows.push_back({r[0], r[2], r[6], r[7], r[8], r[5], r[10]});
   }
   return rows;

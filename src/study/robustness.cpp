@@ -54,9 +54,9 @@ std::string sharesCsv(const std::vector<ClaimShare>& shares) {
   return out;
 }
 
-// The power (claims.csv's last column) is the chance the claim's test detects its minimum
-// effect at the seeds used; recorded over triples because a triple's seeds are fewer than the
-// main job's.
+// The power (claims.csv's power column) is the chance the claim's test detects the stated
+// alternative, min_effect + 0.5 s (spec/claims.md), at the seeds used; recorded over triples
+// because a triple's seeds are fewer than the main job's.
 std::string powerCsv(const RobustnessResult& r) {
   std::string text = "claim,triples,power_min,power_mean,power_max,power_paper\n";
   for (std::size_t i = 0; i < r.paper.rows.size(); ++i) {

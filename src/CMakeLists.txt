@@ -22,7 +22,8 @@ target_sources(twofacets_core PRIVATE maze/generate.cpp
   study/sensitivity.cpp study/robustness_plan.cpp study/statement_quotes.cpp study/robustness.cpp)  # issue 4 items 6-7
 target_sources(twofacets_core PRIVATE tex/latex.cpp tex/csv_table.cpp tex/claims_table.cpp tex/register_table.cpp
   tex/figures.cpp tex/provenance.cpp tex/findings.cpp tex/studies.cpp)  # the generated report (issue 5)
-target_sources(twofacets_core PRIVATE study/mechanism_probe.cpp)  # the mechanism probe (issue 13 item 3)
+target_sources(twofacets_core PRIVATE study/mechanism_probe.cpp study/mechanism_plan.cpp study/mechanism.cpp
+  tex/mechanism.cpp)  # the mechanism study (issue 13 item 3)
 add_dependencies(twofacets_core twofacets_version_info)
 target_compile_features(twofacets_core PUBLIC cxx_std_20)
 target_include_directories(twofacets_core PUBLIC
@@ -39,6 +40,7 @@ target_sources(twofacets PRIVATE cli/sweep_command.cpp cli/merge_command.cpp)
 target_sources(twofacets PRIVATE cli/claims_command.cpp cli/aa_command.cpp cli/curves_command.cpp)
 target_sources(twofacets PRIVATE cli/sensitivity_command.cpp cli/robustness_command.cpp cli/mazes_command.cpp)
 target_sources(twofacets PRIVATE cli/tex_command.cpp cli/verify_command.cpp)
+target_sources(twofacets PRIVATE cli/mechanism_command.cpp)
 target_sources(twofacets PRIVATE cli/common_flags.cpp)  # the flags several commands share
 target_link_libraries(twofacets PRIVATE twofacets::core CLI11::CLI11 twofacets::warnings)
 set_target_properties(twofacets PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -21,6 +21,7 @@ Action addCurves(CLI::App& app);
 // `maze generate` (mazes_command.cpp, a subcommand of maze).
 Action addSensitivity(CLI::App& app, const std::vector<std::string>& argv);
 Action addRobustness(CLI::App& app, const std::vector<std::string>& argv);
+Action addMechanism(CLI::App& app, const std::vector<std::string>& argv);  // issue 13 item 3
 struct MazeGenerate {
   CLI::App* command;
   Action action;

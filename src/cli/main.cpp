@@ -52,6 +52,7 @@ int dispatch(int argc, char** argv) {
   cli::Action curvesAction = cli::addCurves(app);
   cli::Action sensitivity = cli::addSensitivity(app, args);
   cli::Action robustness = cli::addRobustness(app, args);
+  cli::Action mechanism = cli::addMechanism(app, args);
   cli::Action texAction = cli::addTex(app);
   cli::Action verifyAction = cli::addVerify(app);
   cli::refuseEmptyValues(app);
@@ -78,6 +79,7 @@ int dispatch(int argc, char** argv) {
   if (app.got_subcommand("curves")) return curvesAction();
   if (app.got_subcommand("sensitivity")) return sensitivity();
   if (app.got_subcommand("robustness")) return robustness();
+  if (app.got_subcommand("mechanism")) return mechanism();
   if (app.got_subcommand("tex")) return texAction();
   if (app.got_subcommand("verify")) return verifyAction();
   return 2;

@@ -4,6 +4,7 @@
 #include "core/seal.hpp"
 #include "core/staged_files.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -34,13 +35,17 @@ struct ResolvedPair {
   RunConfig config;
 };
 
+using PerName = std::vector<std::pair<std::string, std::vector<std::string>>>;
+
 std::vector<ResolvedPair> resolvePairs(const StudyContext& ctx, const std::vector<std::string>& sets,
-                                       const std::vector<std::pair<std::string, std::vector<std::string>>>& scenarioSets = {}) {
+                                       const PerName& scenarioSets = {}, const PerName& agentSets = {}) {
   std::vector<ResolvedPair> out;
   for (const auto& pair : ctx.plan.pairs()) {
     std::vector<std::string> all = sets;
     for (const auto& [scenario, extra] : scenarioSets)
       if (scenario == pair.scenario) all.insert(all.end(), extra.begin(), extra.end());
+    for (const auto& [agent, extra] : agentSets)
+      if (agent == pair.agent) all.insert(all.end(), extra.begin(), extra.end());
     out.push_back({pair, resolveRun(ctx.specDir, pair.scenario, pair.agent, all)});
   }
   return out;
@@ -65,6 +70,11 @@ ordered_json inputsJson(const StudyContext& ctx, const PointSpec& point, const s
   ordered_json perScenario = ordered_json::object();
   for (const auto& [scenario, extra] : point.scenarioSets) perScenario[scenario] = extra;
   j["scenario_sets"] = perScenario;
+  if (!point.agentSets.empty()) {  // only when used: the other studies' inputs stay as they were
+    ordered_json perAgent = ordered_json::object();
+    for (const auto& [agent, extra] : point.agentSets) perAgent[agent] = extra;
+    j["agent_sets"] = perAgent;
+  }
   j["seeds"] = {{"first", ctx.seeds.first}, {"last", ctx.seeds.last}, {"count", ctx.seeds.count()}};
   j["root_seed"] = ctx.rootSeed;
   j["power_replicates"] = ctx.powerReplicates;
@@ -104,8 +114,8 @@ bool reusable(const std::string& folder, const ordered_json& inputs) {
 
 // Copies a complete point with the same inputs into `folder` (manifest last, renamed).
 void copyPoint(const std::string& from, const std::string& folder, const std::string& name) {
-  for (const char* file : {"claims.json", "claims.csv"}) writeFileAtomic(folder + "/" + file, readText(from + "/" + file));
   auto m = unsealJson(readText(from + "/manifest.json"), from + "/manifest.json");
+  for (const auto& [file, sha] : m.at("outputs").items()) writeFileAtomic(folder + "/" + file, readText(from + "/" + file));
   m["point"] = name;
   m["copied_from"] = from;
   writeFileAtomic(folder + "/manifest.json", sealJson(std::move(m)));
@@ -182,8 +192,8 @@ VerdictCounts countVerdicts(const std::vector<ClaimRow>& rows) {
   return c;
 }
 
-void checkSets(const StudyContext& ctx, const std::vector<std::string>& sets) {
-  for (const auto& p : resolvePairs(ctx, sets)) (void)buildScenario(p.config.scenario);
+void checkSets(const StudyContext& ctx, const std::vector<std::string>& sets, const PerName& agentSets) {
+  for (const auto& p : resolvePairs(ctx, sets, {}, agentSets)) (void)buildScenario(p.config.scenario);
 }
 
 claims::EpochTable epochTableOf(const std::string& path, const std::string& scenario, const std::string& agent,
@@ -207,7 +217,7 @@ claims::EpochTable epochTableOf(const std::string& path, const std::string& scen
 }
 
 PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const PointProgressFn& progress) {
-  const auto pairs = resolvePairs(ctx, point.sets, point.scenarioSets);
+  const auto pairs = resolvePairs(ctx, point.sets, point.scenarioSets, point.agentSets);
   std::vector<PlanPair> planPairs;
   for (const auto& p : pairs) planPairs.push_back(p.pair);
   requirePairsOfClaims(point.claims, planPairs, ctx.plan.file);
@@ -230,7 +240,9 @@ PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const 
     const ProgressFn seedProgress = [&](std::uint64_t done, std::uint64_t total) {
       if (progress) progress(i, pairs.size(), done, total);
     };
-    const auto results = runSeeds(scenario, p.config.agent, p.config.rootSeed, ctx.seeds, ctx.threads, seedProgress);
+    const auto results =
+        point.runPair ? point.runPair(p.pair, p.config, scenario, ctx.seeds, ctx.threads, seedProgress)
+                      : runSeeds(scenario, p.config.agent, p.config.rootSeed, ctx.seeds, ctx.threads, seedProgress);
     auto table = epochTableOf(claims::epochsPath(point.folder, p.pair.scenario, p.pair.agent), p.pair.scenario,
                               p.pair.agent, results);
     // The hash the epochs.csv of these rows would have, so that the claims table's seal names
@@ -248,12 +260,18 @@ PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const 
   const auto ev = claims::evaluateClaims(point.claims, cache, options);
   writeFileAtomic(claims::sidecarPath(csvPath), claims::claimsJson(ev));
   writeFileAtomic(csvPath, claims::claimsCsv(ev));
+  ordered_json outputs = {{"claims.csv", sha256File(csvPath)}, {"claims.json", sha256File(claims::sidecarPath(csvPath))}};
+  if (point.extraOutputs)
+    for (const auto& [name, content] : point.extraOutputs()) {
+      writeFileAtomic(point.folder + "/" + name, content);
+      outputs[name] = sha256Hex(content);
+    }
 
   ordered_json m = manifestHead(ctx);
   m["point"] = point.name;
   m["note"] = "per-seed results were kept in memory only (no epochs.csv); inputs are compared on resume";
   m["inputs"] = inputs;
-  m["outputs"] = {{"claims.csv", sha256File(csvPath)}, {"claims.json", sha256File(claims::sidecarPath(csvPath))}};
+  m["outputs"] = outputs;
   writeFileAtomic(point.folder + "/manifest.json", sealJson(std::move(m)));
   return {readClaimRows(csvPath), true};
 }
@@ -264,13 +282,22 @@ std::vector<ClaimRow> readClaimRows(const std::string& path) {
   const auto records = parseCsv(std::string(unsealCsv(file, path).body), path);
   if (records.empty() || joinCsvHeader(records.front()) != claims::kClaimsHeader)
     throw InputError(path + ":1: not a claims table (expected the header " + std::string(claims::kClaimsHeader) + ")");
+  // By name: the header is claims::kClaimsHeader, whatever columns it holds.
+  const auto& header = records.front();
+  auto col = [&](const char* name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw InputError(path + ":1: no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t claim = col("claim"), verdict = col("verdict"), effect = col("effect"), low = col("ci_low"),
+                    high = col("ci_high"), adjusted = col("p_adjusted"), power = col("power");
   std::vector<ClaimRow> rows;
   for (std::size_t i = 1; i < records.size(); ++i) {
     const auto& r = records[i];
-    if (r.size() != records.front().size())
+    if (r.size() != header.size())
       throw InputError(path + ": record " + std::to_string(i + 1) + " has " + std::to_string(r.size()) + " fields, expected " +
-                       std::to_string(records.front().size()));
-    rows.push_back({r[0], r[2], r[6], r[7], r[8], r[5], r[10]});
+                       std::to_string(header.size()));
+    rows.push_back({r[claim], r[verdict], r[effect], r[low], r[high], r[adjusted], r[power]});
   }
   return rows;
 }

@@ -12,6 +12,7 @@
 
 #include "claims/claim.hpp"
 #include "claims/epochs_table.hpp"
+#include "config/spec.hpp"
 #include "run/plan.hpp"
 #include "run/sweep.hpp"
 
@@ -44,6 +45,17 @@ struct PointSpec {
   // Extra overrides for the pairs of one scenario only (the robustness study's mazes), applied
   // after `sets`.
   std::vector<std::pair<std::string, std::vector<std::string>>> scenarioSets;
+  // Extra overrides for the pairs of one agent only (the mechanism study's temperature floor),
+  // applied after `sets` and `scenarioSets`; recorded in the inputs when not empty.
+  std::vector<std::pair<std::string, std::vector<std::string>>> agentSets = {};
+  // How a pair's seeds are run (empty: runSeeds). The mechanism study runs them probed and
+  // keeps what its own tables need; the results must be runSeeds' (its extraInputs say how).
+  std::function<std::vector<SeedResult>(const PlanPair&, const RunConfig&, const Scenario&, SeedRange, int threads,
+                                        const ProgressFn&)>
+      runPair = {};
+  // Extra files of the point (name, content), asked for once every pair has run, written
+  // before the manifest and recorded in its outputs like claims.csv. The caller seals them.
+  std::function<std::vector<std::pair<std::string, std::string>>()> extraOutputs = {};
 };
 
 // The fields of one claims.csv row the studies report, as written (the exact text).
@@ -65,7 +77,8 @@ struct PointOutcome {
 
 // Resolves every pair of the plan under `sets` (unknown keys, bad values and bad maze files
 // throw InputError at once, before anything runs).
-void checkSets(const StudyContext& ctx, const std::vector<std::string>& sets);
+void checkSets(const StudyContext& ctx, const std::vector<std::string>& sets,
+               const std::vector<std::pair<std::string, std::vector<std::string>>>& agentSets = {});
 
 // Where the studies report: one line per finished point, and progress within a point.
 struct StudyReporter {

@@ -68,13 +68,20 @@ Action addSensitivity(CLI::App& app, const std::vector<std::string>& argv) {
                                  "Rerun the claims under each alternative reading of spec/ambiguities.md and the post hoc "
                                  "combination that reproduces the most claims");
   addStudyFlags(cmd, *f, "Readings file, e.g. reproduce/sensitivity.toml");
-  return [f, argv]() -> int {
+  auto confirmSeeds = std::make_shared<std::string>();
+  cmd->add_option("--confirm-seeds", *confirmSeeds,
+                  "Seeds A-B for the confirmation of the singled-out readings (default: the plan's [confirm] seeds, "
+                  "or its test_seeds with --seeds test); must not overlap --seeds");
+  return [f, argv, confirmSeeds]() -> int {
     study::StudyContext ctx = studyContext(*f, argv);
     ctx.seeds = planSeeds(ctx.plan, f->seeds, "--seeds");
     const auto claimsFile = claims::readClaimsFile(f->claims);
     const auto plan = study::loadSensitivityPlan(f->plan, ctx);
+    const SeedRange fresh = !confirmSeeds->empty() ? parseSeedRange(*confirmSeeds, "--confirm-seeds")
+                            : f->seeds == "test"   ? plan.confirm.testSeeds
+                                                   : plan.confirm.seeds;
     const auto start = std::chrono::steady_clock::now();
-    const auto r = study::runSensitivity(ctx, plan, claimsFile, f->out, studyReporter());
+    const auto r = study::runSensitivity(ctx, plan, claimsFile, f->out, studyReporter(), fresh);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("%-16s %10s %14s %12s  settings\n", "reading", "reproduced", "not_reproduced", "inconclusive");
     for (const auto& row : r.rows) {
@@ -82,6 +89,14 @@ Action addSensitivity(CLI::App& app, const std::vector<std::string>& argv) {
       for (const auto& s : row.sets) sets += (sets.empty() ? "" : ";") + s;
       std::printf("%-16s %10d %14d %12d  %s\n", row.id.c_str(), row.counts.reproduced, row.counts.notReproduced,
                   row.counts.inconclusive, sets.c_str());
+    }
+    std::printf("confirmation on seeds %llu-%llu (exploratory reproduced -> confirmatory):\n",
+                static_cast<unsigned long long>(r.confirmSeeds.first), static_cast<unsigned long long>(r.confirmSeeds.last));
+    for (std::size_t i = 0; i < r.confirmed.size(); ++i) {
+      int before = 0;
+      for (const auto& row : r.rows)
+        if (row.id == r.confirmed[i].id) before = row.counts.reproduced;
+      std::printf("%-16s %10d -> %d\n", r.confirmed[i].id.c_str(), before, r.confirmed[i].counts.reproduced);
     }
     std::printf("note: %s\n", study::kPostHocNote);
     std::fprintf(stderr, "sensitivity: %zu readings, %llu seeds each, %.1f s; tables in %s\n", plan.readings.size(),

@@ -78,7 +78,7 @@ Action addTex(CLI::App& app) {
   addResultsFlag(find, o->results);
   find->add_option("--calibration", o->calibration, "Concatenated `twofacets calibrate` CSV")->required();
   outOption(find);
-  auto* sens = cmd->add_subcommand("sensitivity", "sensitivity.tex, sensitivity-table.tex, fig/sensitivity.csv");
+  auto* sens = cmd->add_subcommand("sensitivity", "sensitivity.tex, sensitivity-table.tex, sensitivity-confirm.tex, fig/sensitivity.csv");
   sens->add_option("--study", o->study, "Output folder of `twofacets sensitivity`")->required();
   outOption(sens);
   auto* rob = cmd->add_subcommand("robustness", "robustness.tex from a robustness study's shares.csv");
@@ -122,6 +122,11 @@ Action addTex(CLI::App& app) {
                                          tex::readCsvTable(o->study + "/table.csv"));
       files["sensitivity.tex"] = withHeader("Sensitivity study", o->study, t.defs);
       files["sensitivity-table.tex"] = withHeader("Rows: readings", o->study + "/readings.csv", t.table);
+      const auto c = tex::confirmTex(tex::readCsvTable(o->study + "/confirm.csv"),
+                                     tex::readCsvTable(o->study + "/confirm-verdicts.csv"));
+      files["sensitivity-confirm.tex"] = withHeader("Rows: readings confirmed on fresh seeds (Y1a)",
+                                                    o->study + "/confirm.csv", c.table);
+      files["sensitivity.tex"] += c.defs;
       // gnuplot reads it; the Makefile verifies it first, like every table the figures read.
       InputsHash inputs;
       inputs.add("format", "twofacets tex sensitivity v1");

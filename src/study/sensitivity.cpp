@@ -2,14 +2,20 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 
 #include "run/output.hpp"
 #include "study/csv.hpp"
+#include "core/error.hpp"
 #include "core/folder_lock.hpp"
 #include "study/manifest.hpp"
 
 namespace twofacets::study {
 namespace {
+
+std::string seedText(SeedRange r) {
+  return std::to_string(r.first) + "-" + std::to_string(r.last);
+}
 
 std::string joinedSets(const std::vector<std::string>& sets) {
   std::string out;
@@ -47,6 +53,13 @@ nlohmann::ordered_json manifestDocument(const StudyContext& ctx, const Sensitivi
   nlohmann::ordered_json points = nlohmann::ordered_json::array();
   for (const auto& row : r.rows) points.push_back({{"reading", row.id}, {"sets", row.sets}});
   j["points"] = points;
+  nlohmann::ordered_json confirm = nlohmann::ordered_json::array();
+  for (const auto& row : r.confirmed) confirm.push_back({{"reading", row.id}, {"sets", row.sets}});
+  j["confirmation"] = {{"rule", "spec/algorithms.md Y1a: the defaults, every candidate of the search and the best "
+                                "combination, run again on seeds disjoint from the exploratory ones"},
+                       {"seeds", {{"first", r.confirmSeeds.first}, {"last", r.confirmSeeds.last},
+                                  {"count", r.confirmSeeds.count()}}},
+                       {"points", confirm}};
   nlohmann::ordered_json unvaried = nlohmann::ordered_json::object();
   for (const auto& u : plan.unvaried) unvaried[u.key] = u.why;
   j["unvaried_switches"] = unvaried;
@@ -66,15 +79,24 @@ std::string searchCsv(const SensitivityResult& r) {
 }  // namespace
 
 SensitivityResult runSensitivity(const StudyContext& ctx, const SensitivityPlan& plan, const claims::ClaimsFile& claims,
-                                 const std::string& out, const StudyReporter& reporter) {
+                                 const std::string& out, const StudyReporter& reporter, SeedRange confirmSeeds) {
+  if (confirmSeeds.first <= ctx.seeds.last && ctx.seeds.first <= confirmSeeds.last)
+    throw InputError(plan.confirm.where + ": the confirmation seeds " + seedText(confirmSeeds) +
+                     " overlap the exploratory seeds " + seedText(ctx.seeds) + " (Y1a: they must be disjoint)");
   const FolderLock alone = lockStudyFolder(out);
   SensitivityResult result;
+  result.confirmSeeds = confirmSeeds;
   const std::size_t total = plan.readings.size() + 2;
   std::size_t index = 0;
   std::vector<std::string> evaluated;  // folders, for the search's reuse
   auto point = [&](const std::string& folder, const std::string& name, const std::vector<std::string>& sets,
                    std::size_t shown, std::size_t of) {
-    PointSpec p{folder, name, sets, claims, {}, evaluated, {}};
+    PointSpec p;
+    p.folder = folder;
+    p.name = name;
+    p.sets = sets;
+    p.claims = claims;
+    p.reuseFrom = evaluated;
     auto outcome = runPoint(ctx, p, shown, of, reporter);
     evaluated.push_back(folder);
     return outcome.rows;
@@ -134,11 +156,34 @@ SensitivityResult runSensitivity(const StudyContext& ctx, const SensitivityPlan&
                                 "post hoc: the combination that reproduced the most claims (exploratory)", bestSets,
                                 point(out + "/best", "best", bestSets, total - 1, total)));
 
+  // The confirmation (Y1a), on fresh seeds: its own context, so no exploratory folder is reused.
+  StudyContext fresh = ctx;
+  fresh.seeds = confirmSeeds;
+  std::vector<std::size_t> targets{0};  // indices into result.rows
+  for (auto c : candidates) targets.push_back(c + 1);
+  targets.push_back(result.rows.size() - 1);
+  std::vector<std::string> confirmed;
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const auto& row = result.rows[targets[k]];
+    const std::string name = "confirm/" + row.id;
+    PointSpec p;
+    p.folder = out + "/" + name;
+    p.name = name;
+    p.sets = row.sets;
+    p.claims = claims;
+    p.reuseFrom = confirmed;
+    auto outcome = runPoint(fresh, p, k, targets.size(), reporter);
+    confirmed.push_back(p.folder);
+    result.confirmed.push_back(makeRow(row.id, row.ambiguity, row.label, row.sets, std::move(outcome.rows)));
+  }
+
   auto manifest = manifestDocument(ctx, plan, claims, result);
   writeStudyTables(out, std::move(manifest), {{"readings.csv", readingsCsv(result)},
                                               {"verdicts.csv", verdictsCsv(result)},
                                               {"table.csv", tableCsv(result)},
-                                              {"search.csv", searchCsv(result)}});
+                                              {"search.csv", searchCsv(result)},
+                                              {"confirm.csv", confirmCsv(result)},
+                                              {"confirm-verdicts.csv", confirmVerdictsCsv(result)}});
   return result;
 }
 
@@ -169,6 +214,40 @@ std::string tableCsv(const SensitivityResult& r) {
     out += first[i].claim;
     for (const auto& row : r.rows) out += "," + row.rows.at(i).verdict;
     out += "\n";
+  }
+  return out;
+}
+
+}  // namespace twofacets::study
+
+namespace twofacets::study {
+
+namespace {
+const ReadingResult& exploratoryRow(const SensitivityResult& r, const std::string& id) {
+  for (const auto& row : r.rows)
+    if (row.id == id) return row;
+  throw std::logic_error("no exploratory row " + id);
+}
+}  // namespace
+
+std::string confirmCsv(const SensitivityResult& r) {
+  std::string out = std::string(kConfirmHeader) + "\n";
+  for (const auto& row : r.confirmed)
+    out += row.id + "," + csvField(joinedSets(row.sets)) + "," + seedText(r.confirmSeeds) + "," +
+           std::to_string(exploratoryRow(r, row.id).counts.reproduced) + "," + std::to_string(row.counts.reproduced) +
+           "," + std::to_string(row.counts.notReproduced) + "," + std::to_string(row.counts.inconclusive) + "\n";
+  return out;
+}
+
+std::string confirmVerdictsCsv(const SensitivityResult& r) {
+  std::string out = std::string(kConfirmVerdictsHeader) + "\n";
+  for (const auto& row : r.confirmed) {
+    const auto& before = exploratoryRow(r, row.id).rows;
+    for (std::size_t i = 0; i < row.rows.size(); ++i) {
+      const auto& c = row.rows[i];
+      out += c.claim + "," + row.id + "," + before.at(i).verdict + "," + c.verdict + "," + c.effect + "," + c.ciLow +
+             "," + c.ciHigh + "," + c.pAdjusted + "\n";
+    }
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include "config/toml_file.hpp"
 #include "core/error.hpp"
 #include "run/output.hpp"
+#include "run/sweep.hpp"
 #include "study/register.hpp"
 #include "study/toml_fields.hpp"
 
@@ -78,7 +79,7 @@ Reading readReading(const TomlTable& t, const std::vector<RegisterEntry>& entrie
 SensitivityPlan loadSensitivityPlan(const std::string& path, const StudyContext& ctx) {
   const toml::value root = parseTomlFile(path, "--plan " + path + ": cannot open file");
   const TomlTable t{root, path, "the sensitivity plan"};
-  t.allowOnly({"reading", "unvaried"});
+  t.allowOnly({"reading", "unvaried", "confirm"});
   const auto entries = readRegister(ctx.specDir);
   SensitivityPlan plan;
   plan.file = path;
@@ -98,6 +99,19 @@ SensitivityPlan loadSensitivityPlan(const std::string& path, const StudyContext&
     if (x.why.empty()) u.fail(u.get("why"), "say why the switch is not varied");
     plan.unvaried.push_back(x);
   }
+  const TomlTable c{t.get("confirm"), path, "[confirm]"};
+  if (!c.value.is_table()) c.fail(c.value, "confirm must be a table: [confirm] seeds = \"A-B\", test_seeds = \"A-B\"");
+  c.allowOnly({"seeds", "test_seeds"});
+  auto range = [&](const std::string& key) {
+    try {
+      return parseSeedRange(c.text(key), key);
+    } catch (const InputError& e) {
+      c.fail(c.get(key), e.what());
+    }
+  };
+  plan.confirm = {range("seeds"), range("test_seeds"), tomlWhere(c.value, path)};
+  if (plan.confirm.seeds.first <= plan.confirm.testSeeds.last && plan.confirm.testSeeds.first <= plan.confirm.seeds.last)
+    c.fail(c.get("test_seeds"), "test_seeds overlaps seeds; keep them apart so neither reuses the other's streams");
   return plan;
 }
 

@@ -20,10 +20,19 @@ struct Unvaried {
   std::string key, why;
 };
 
+// The confirmation on fresh seeds (issue 13 item 2), declared before any result is seen: the
+// readings the study singles out (spec/algorithms.md Y1a) are run again on `seeds`, or on
+// `testSeeds` when the study runs on the figures plan's test seeds.
+struct ConfirmSeeds {
+  SeedRange seeds, testSeeds;
+  std::string where;  // file:line:col of [confirm], for the overlap check's message
+};
+
 struct SensitivityPlan {
   std::string file, sha256;
   std::vector<Reading> readings;
   std::vector<Unvaried> unvaried;
+  ConfirmSeeds confirm;
 };
 
 // The switches no reading may set: the seeds (A15) and the mazes (A16, the robustness study's).

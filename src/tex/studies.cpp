@@ -54,6 +54,30 @@ SensitivityTex sensitivityTex(const CsvTable& readings, const CsvTable& table) {
   return out;
 }
 
+ConfirmTex confirmTex(const CsvTable& confirm, const CsvTable& verdicts) {
+  if (confirm.rows.empty()) throw InputError(confirm.path + ": no rows");
+  ConfirmTex out;
+  for (std::size_t r = 0; r < confirm.rows.size(); ++r) {
+    const std::string id = confirm.text(r, "reading");
+    std::string moved;
+    for (std::size_t k = 0; k < verdicts.rows.size(); ++k) {
+      if (verdicts.text(k, "reading") != id) continue;
+      const int before = verdictCode(verdicts.text(k, "exploratory"), verdicts.where(k));
+      const int after = verdictCode(verdicts.text(k, "confirmatory"), verdicts.where(k));
+      if (before == after) continue;
+      moved += (moved.empty() ? "" : ", ") + escape(verdicts.text(k, "claim")) + "~" +
+               (after > before ? "$\\uparrow$" : "$\\downarrow$");
+    }
+    out.table += std::string("\\texttt{") + escape(id) + "} & " + confirm.text(r, "exploratory_reproduced") + " & " +
+                 confirm.text(r, "reproduced") + " & " + confirm.text(r, "not_reproduced") + " & " +
+                 confirm.text(r, "inconclusive") + " & " + (moved.empty() ? "none" : moved) + " \\\\\n";
+    out.defs += define("sens", "confirm-" + id + "-reproduced", confirm.text(r, "reproduced"));
+  }
+  out.defs += define("sens", "confirm-seeds", confirm.text(0, "seeds"));
+  out.defs += define("sens", "confirmed", std::to_string(confirm.rows.size()));
+  return out;
+}
+
 std::string robustnessTex(const CsvTable& shares) {
   std::string out;
   if (shares.rows.empty()) throw InputError(shares.path + ": no rows");

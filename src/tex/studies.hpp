@@ -21,6 +21,15 @@ int verdictCode(const std::string& verdict, const std::string& where);
 // table.csv (claim,<reading ids>); every reading of readings.csv must be a column of table.csv.
 SensitivityTex sensitivityTex(const CsvTable& readings, const CsvTable& table);
 
+// Y1a: confirm.csv (reading,settings,seeds,exploratory_reproduced,reproduced,not_reproduced,
+// inconclusive) and confirm-verdicts.csv (claim,reading,exploratory,confirmatory,...): a row per
+// confirmed reading (its exploratory and confirmatory counts, the claims whose verdict moved)
+// and definitions sens/confirm-<id>-reproduced, sens/confirm-seeds, sens/confirmed.
+struct ConfirmTex {
+  std::string defs, table;
+};
+ConfirmTex confirmTex(const CsvTable& confirm, const CsvTable& verdicts);
+
 // shares.csv (claim,triples,reproduced,not_reproduced,inconclusive,share,ci_low,ci_high).
 std::string robustnessTex(const CsvTable& shares);
 

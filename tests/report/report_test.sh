@@ -2,7 +2,8 @@
 # Builds the report with Makefile.paper at a small seed count, into a temporary folder, and
 # checks the PDF: it exists; it has every section report.tex declares; every figure is in it
 # (each figure environment's caption is in the text, and pdflatex read every drawn panel);
-# every claim of the claims CSV appears in the claims table with the verdict the CSV gives.
+# every claim of the claims CSV appears in the claims table with the verdict the CSV gives, and
+# every reading the sensitivity study confirmed on fresh seeds in the confirmation table.
 # The checker is then run against a copy of the CSV with one verdict changed, and must fail:
 # a check that cannot fail proves nothing.
 # Usage: report_test.sh SOURCE_DIR BUILD_DIR [KEEP_DIR]
@@ -81,4 +82,19 @@ with open(sys.argv[2], 'w', newline='') as f:
     w.writeheader(); w.writerows(rows)
 PY
 if check_claims "$tmp/wrong.csv" 2>/dev/null; then fail "the claims check accepted a wrong verdict"; fi
+# Y1a: every reading of confirm.csv is a row of the confirmation table with its exploratory and
+# confirmatory counts (E R N I), under the table's caption.
+grep -qF "The singled-out readings confirmed on fresh seeds" "$tmp/flat.txt" || fail "no confirmation table in the PDF"
+confirmed=0
+while IFS=, read -r id e r nr i; do
+  grep -qE "^ *$id +$e +$r +$nr +$i( |$)" "$tmp/report.txt" || fail "confirmation table: no row '$id $e $r $nr $i'"
+  confirmed=$((confirmed + 1))
+done < <(python3 - "$tmp/results/sensitivity/confirm.csv" <<'PY'
+import csv, sys
+for row in csv.DictReader(l for l in open(sys.argv[1], newline='') if not l.startswith('# twofacets-seal ')):
+    print(','.join([row['reading'], row['exploratory_reproduced'], row['reproduced'], row['not_reproduced'], row['inconclusive']]))
+PY
+)
+[ $confirmed -ge 2 ] || fail "confirm.csv has $confirmed readings (the defaults and best at least)"
+
 echo "report_test: ok ($pages pages, $n sections, $figs figures, $(wc -w <<< "$pictures") pictures)"

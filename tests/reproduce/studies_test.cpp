@@ -97,6 +97,25 @@ TEST(SensitivityPlan, BadEntriesAreErrorsAtTheirPlace) {
             std::string::npos);
 }
 
+TEST(SensitivityPlan, TheConfirmationSeedsAreDeclaredAndApartFromTheExploratoryOnes) {
+  const auto p = loadSensitivityPlan(kRepro + "/sensitivity.toml", context());
+  const auto seeds = context().plan.seeds;
+  EXPECT_TRUE(p.confirm.seeds.first > seeds.last || p.confirm.seeds.last < seeds.first) << "Y1a: disjoint";
+  EXPECT_EQ(p.confirm.seeds.count(), seeds.count()) << "confirmed on as many seeds as were explored";
+  const std::string reading = "[[reading]]\nid = \"A1-x\"\nambiguity = \"A1\"\nlabel = \"l\"\n"
+                              "set = [\"temperature.reset=episode\"]\n";
+  EXPECT_NE(sensitivityError(reading).find("confirm"), std::string::npos);
+  EXPECT_NE(sensitivityError(reading + "[confirm]\nseeds = \"1000-1999\"\n").find("test_seeds"), std::string::npos);
+  EXPECT_NE(sensitivityError(reading + "[confirm]\nseeds = \"9-2\"\ntest_seeds = \"10-19\"\n").find("seeds"),
+            std::string::npos);
+  EXPECT_NE(sensitivityError(reading + "[confirm]\nseeds = \"1000-1999\"\ntest_seeds = \"1990-2000\"\n")
+                .find("overlaps"),
+            std::string::npos);
+  EXPECT_NE(sensitivityError(reading + "[confirm]\nseeds = \"1-2\"\ntest_seeds = \"3-4\"\nextra = 1\n")
+                .find("unknown key 'extra'"),
+            std::string::npos);
+}
+
 TEST(RobustnessPlan, TheRealPlanLoadsWithAtLeast100Triples) {
   const auto c = claimsFile();
   const auto p = loadRobustnessPlan(kRepro + "/robustness.toml", c, {"M1", "M2", "M3"});

@@ -64,6 +64,32 @@ for d in default A2-zero best; do
 done
 find s1 -name epochs.csv | grep -q . && fail "a study wrote epochs.csv" || ok "no epochs.csv written"
 
+# Y1a: the defaults, the candidates and best again on the plan's [confirm] seeds 5-9.
+[ "$(head -1 s1/confirm.csv)" = "reading,settings,seeds,exploratory_reproduced,reproduced,not_reproduced,inconclusive" ] ||
+  fail "confirm.csv header: $(head -1 s1/confirm.csv)"
+first=$(rows s1/confirm.csv | head -1 | cut -d, -f1) last=$(rows s1/confirm.csv | tail -1 | cut -d, -f1)
+[ "$first" = default ] && [ "$last" = best ] && ok "confirm.csv: default first, best last" ||
+  fail "confirm.csv rows: $(rows s1/confirm.csv | cut -d, -f1 | paste -sd' ')"
+rows s1/confirm.csv | awk -F, '$3 != "5-9" {bad=1} END {exit bad}' && ok "confirmed on seeds 5-9" ||
+  fail "confirm.csv seeds column: $(rows s1/confirm.csv | cut -d, -f3 | sort -u | paste -sd' ')"
+# Its exploratory count is readings.csv's, reading by reading.
+while IFS=, read -r id rest; do
+  e=$(rows s1/readings.csv | grep "^$id," | awk -F, '{print $(NF-2)}')
+  c=$(rows s1/confirm.csv | grep "^$id," | cut -d, -f4)
+  [ "$e" = "$c" ] || fail "confirm.csv exploratory count of $id: $c, readings.csv $e"
+done < <(rows s1/confirm.csv | cut -d, -f1 | sed 's/$/,/')
+n=$(rows s1/confirm.csv | wc -l)
+[ "$(rows s1/confirm-verdicts.csv | wc -l)" -eq $((claims * n)) ] && ok "confirm-verdicts.csv: $claims claims x $n" ||
+  fail "confirm-verdicts.csv has $(rows s1/confirm-verdicts.csv | wc -l) rows"
+grep -q 'confirmation on seeds 5-9' out.txt && ok "the output reports the confirmation" || fail "no confirmation in the output"
+# The confirmed defaults are `twofacets claims` on a sweep of seeds 5-9.
+"$BIN" sweep --plan "$REPRO/figures.toml" --spec "$SPEC" --out swc --seeds 5-9 2>/dev/null &&
+  "$BIN" merge --plan "$REPRO/figures.toml" --spec "$SPEC" --out swc --seeds 5-9 2>/dev/null &&
+  "$BIN" claims --results swc --claims "$SPEC/claims.toml" --spec "$SPEC" --out swc.csv --power-replicates 100 ||
+  fail "sweep/merge/claims of seeds 5-9 failed"
+cmp -s swc.csv s1/confirm/default/claims.csv && ok "confirmed defaults = twofacets claims on seeds 5-9" ||
+  fail "confirmed defaults differ from twofacets claims on seeds 5-9"
+
 # The default reading is `twofacets claims` on a sweep of the same seeds.
 "$BIN" sweep --plan "$REPRO/figures.toml" --spec "$SPEC" --out sw --seeds 0-4 2>/dev/null &&
   "$BIN" merge --plan "$REPRO/figures.toml" --spec "$SPEC" --out sw --seeds 0-4 2>/dev/null &&
@@ -85,7 +111,8 @@ cmp -s s1.before/A4-w0.1/claims.csv s1/A4-w0.1/claims.csv || fail "recomputed A4
 
 # --threads does not change a byte of the tables.
 sens --out s2 --threads 1 >/dev/null 2>&1 || fail "sensitivity --threads 1 failed"
-for f in readings.csv verdicts.csv table.csv search.csv default/claims.csv best/claims.csv; do
+for f in readings.csv verdicts.csv table.csv search.csv confirm.csv confirm-verdicts.csv default/claims.csv best/claims.csv \
+  confirm/best/claims.csv; do
   cmp -s "s1/$f" "s2/$f" || fail "$f differs between --threads 2 and 1"
 done
 ok "sensitivity tables identical across --threads"
@@ -94,6 +121,9 @@ ok "sensitivity tables identical across --threads"
 expect_error '^twofacets: --threads -1: must be from 0 to 1024' "bad --threads" sens --out e1 --threads -1
 expect_error '^twofacets: --seeds' "bad --seeds" "$BIN" sensitivity --plan "$DATA/plans/tiny_sensitivity.toml" \
   --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out e1 --seeds 9-2
+expect_error '^twofacets: .*tiny_sensitivity.toml:[0-9]+:[0-9]+: the confirmation seeds 3-7 overlap the exploratory seeds 0-4' \
+  "confirmation seeds that overlap" sens --out e3 --confirm-seeds 3-7
+[ -e e3 ] && fail "an overlap left e3" || ok "an overlap writes nothing"
 printf '[[reading]]\nid = "A1-x"\nambiguity = "A1"\nlabel = "l"\nset = ["temperature.reset=sometimes"]\n' >bad.toml
 expect_error '^twofacets: bad.toml:[0-9]+:[0-9]+: reading A1-x' "bad value in a reading" \
   "$BIN" sensitivity --plan bad.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out e2

@@ -73,6 +73,7 @@ twofacets_script_test(stats_cli_test unit 120 cli/stats_cli_test.sh $<TARGET_FIL
 # silently wrong (spec/algorithms.md O3-O8).
 twofacets_script_test(reproduce_sweep_test reproduce 300 reproduce/sweep_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 twofacets_script_test(reproduce_studies_cli_test reproduce 300 reproduce/studies_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
+twofacets_script_test(reproduce_mechanism_cli_test reproduce 300 reproduce/mechanism_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 twofacets_script_test(reproduce_integrity_test reproduce 300 reproduce/integrity_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 # The report: Makefile.paper at a small seed count into temporary folders with this build's
 # binary, the PDF checked with pdftotext. Needs the report profile of scripts/install-deps.sh.

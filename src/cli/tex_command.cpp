@@ -17,6 +17,7 @@
 #include "tex/figures.hpp"
 #include "tex/findings.hpp"
 #include "tex/latex.hpp"
+#include "tex/mechanism.hpp"
 #include "tex/provenance.hpp"
 #include "tex/register_table.hpp"
 #include "tex/studies.hpp"
@@ -84,6 +85,9 @@ Action addTex(CLI::App& app) {
   auto* rob = cmd->add_subcommand("robustness", "robustness.tex from a robustness study's shares.csv");
   rob->add_option("--study", o->study, "Output folder of `twofacets robustness`")->required();
   outOption(rob);
+  auto* mech = cmd->add_subcommand("mechanism", "mechanism.tex, fig/mechanism.csv, fig/mechanism-panels.gp");
+  mech->add_option("--study", o->study, "Output folder of `twofacets mechanism`")->required();
+  outOption(mech);
 
   return [=]() -> int {
     const std::string spec = specDir(o->spec);
@@ -132,6 +136,14 @@ Action addTex(CLI::App& app) {
       inputs.add("format", "twofacets tex sensitivity v1");
       for (const char* table : {"/readings.csv", "/table.csv"}) inputs.add("table_sha256", sha256File(o->study + table));
       files["fig/sensitivity.csv"] = sealCsv(t.heatmap, inputs.hex());
+    } else if (mech->parsed()) {
+      const auto t = tex::mechanismTex(tex::readCsvTable(o->study + "/grid.csv"), tex::readCsvTable(o->study + "/pairs.csv"));
+      files["mechanism.tex"] = withHeader("Mechanism study", o->study, t.defs);
+      InputsHash inputs;  // gnuplot reads it; the Makefile verifies it first
+      inputs.add("format", "twofacets tex mechanism v1");
+      for (const char* table : {"/grid.csv", "/pairs.csv"}) inputs.add("table_sha256", sha256File(o->study + table));
+      files["fig/mechanism.csv"] = sealCsv(t.heatmap, inputs.hex());
+      files["fig/mechanism-panels.gp"] = t.panels;
     } else if (rob->parsed()) {
       files["robustness.tex"] =
           withHeader("Robustness study", o->study, tex::robustnessTex(tex::readCsvTable(o->study + "/shares.csv")));

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
 #include <map>
 #include <memory>
 
@@ -22,17 +24,20 @@ namespace {
 
 // The per-point table: pairs.csv's columns after point, floor, gamma.
 constexpr const char* kPointHeader =
-    "scenario,agent,agent_floor,window,first,last,shortest,steps_mean,steps_over_shortest,floor_share,greedy_share,"
+    "scenario,agent,agent_floor,window,first,last,probe_seeds,shortest,steps_mean,steps_over_shortest,floor_share,"
+    "greedy_share,"
     "p_greedy,spread,spread_over_floor,gap,gap_over_floor";
 constexpr const char* kProbeVersion =
-    "spec/algorithms.md Y3 v2: choices drawn at T <= floor; greedy = a maximum of Q; spread and gap";
+    "spec/algorithms.md Y3 v3: choices drawn at T <= floor; greedy = a maximum of Q; spread and gap; first seeds probed";
 
 // An undefined mean (nothing to average) is written as nan.
 std::string num(double v) { return std::isfinite(v) ? formatDouble(v) : std::string("nan"); }
 double ratio(double a, double b) { return b > 0 ? a / b : std::nan(""); }
 
+// The steps from every seed's records, the probe's numbers from the probed seeds.
 PairMechanism aggregate(const Scenario& scenario, const PlanPair& pair, const AgentParams& agent, const EpochRange& w,
-                        const std::string& window, const std::vector<ProbedSeed>& seeds) {
+                        const std::string& window, const std::vector<SeedResult>& all,
+                        const std::vector<ProbedSeed>& seeds) {
   PairMechanism m;
   m.scenario = pair.scenario;
   m.agent = pair.agent;
@@ -40,18 +45,24 @@ PairMechanism aggregate(const Scenario& scenario, const PlanPair& pair, const Ag
   m.window = window;
   m.first = w.first;
   m.last = w.last;
+  m.probeSeeds = static_cast<int>(seeds.size());
   std::vector<int> shortest;
   for (const auto& ph : scenario.phases) shortest.push_back(shortestPathLength(ph.env.maze()));
   m.shortest = shortest[static_cast<std::size_t>(&scenario.phaseFor(w.first) - scenario.phases.data())];
   double steps = 0, over = 0, records = 0, floorSteps = 0, greedy = 0, pGreedy = 0, spreadSteps = 0, spread = 0,
          gap = 0;
-  for (const auto& s : seeds)
+  double probedSteps = 0;
+  for (const auto& s : all)
     for (int e = w.first; e <= w.last; ++e) {
-      const EpochRecord& r = s.result.epochs.at(static_cast<std::size_t>(e - 1));
-      const ProbeEpoch& p = s.probe.at(static_cast<std::size_t>(e - 1));
+      const EpochRecord& r = s.epochs.at(static_cast<std::size_t>(e - 1));
       steps += r.steps;
       over += static_cast<double>(r.steps) / shortest.at(static_cast<std::size_t>(r.phase));
       records += 1;
+    }
+  for (const auto& s : seeds)
+    for (int e = w.first; e <= w.last; ++e) {
+      const ProbeEpoch& p = s.probe.at(static_cast<std::size_t>(e - 1));
+      probedSteps += s.result.epochs.at(static_cast<std::size_t>(e - 1)).steps;
       floorSteps += static_cast<double>(p.floorSteps);
       greedy += static_cast<double>(p.greedy);
       pGreedy += p.pGreedy;
@@ -61,7 +72,7 @@ PairMechanism aggregate(const Scenario& scenario, const PlanPair& pair, const Ag
     }
   m.stepsMean = ratio(steps, records);
   m.stepsOverShortest = ratio(over, records);
-  m.floorShare = ratio(floorSteps, steps);
+  m.floorShare = ratio(floorSteps, probedSteps);
   m.greedyShare = ratio(greedy, floorSteps);
   m.pGreedy = ratio(pGreedy, floorSteps);
   m.spread = ratio(spread, spreadSteps);
@@ -73,7 +84,7 @@ PairMechanism aggregate(const Scenario& scenario, const PlanPair& pair, const Ag
 
 std::string pointRow(const PairMechanism& m) {
   return m.scenario + "," + m.agent + "," + m.agentFloor + "," + m.window + "," + std::to_string(m.first) + "," +
-         std::to_string(m.last) + "," + std::to_string(m.shortest) + "," + num(m.stepsMean) + "," +
+         std::to_string(m.last) + "," + std::to_string(m.probeSeeds) + "," + std::to_string(m.shortest) + "," + num(m.stepsMean) + "," +
          num(m.stepsOverShortest) + "," + num(m.floorShare) + "," + num(m.greedyShare) + "," + num(m.pGreedy) + "," +
          num(m.spread) + "," + num(m.spreadOverFloor) + "," + num(m.gap) + "," + num(m.gapOverFloor);
 }
@@ -104,11 +115,11 @@ std::vector<PairMechanism> readPointTable(const std::string& path) {
   for (std::size_t i = 1; i < records.size(); ++i) {
     const auto& r = records[i];
     const std::string where = path + ":" + std::to_string(i + 1);
-    if (r.size() != 16) throw InputError(where + ": " + std::to_string(r.size()) + " fields, expected 16");
+    if (r.size() != 17) throw InputError(where + ": " + std::to_string(r.size()) + " fields, expected 17");
     PairMechanism m{r[0], r[1], r[2], r[3], wholeField(r[4], where), wholeField(r[5], where), wholeField(r[6], where),
-                    field(r[7], where), field(r[8], where), field(r[9], where), field(r[10], where),
+                    wholeField(r[7], where), field(r[8], where), field(r[9], where), field(r[10], where),
                     field(r[11], where), field(r[12], where), field(r[13], where), field(r[14], where),
-                    field(r[15], where)};
+                    field(r[15], where), field(r[16], where)};
     out.push_back(std::move(m));
   }
   return out;
@@ -116,7 +127,38 @@ std::vector<PairMechanism> readPointTable(const std::string& path) {
 
 // Runs of a pair whose parameters do not change along the floor axis (the high-floor
 // baselines), kept in memory for the other floors of the same gamma.
-using RunCache = std::map<std::string, std::shared_ptr<const std::vector<ProbedSeed>>>;
+struct PairRuns {
+  std::vector<SeedResult> all;     // every seed, by runSeeds
+  std::vector<ProbedSeed> probed;  // the first seeds again, probed
+};
+using RunCache = std::map<std::string, std::shared_ptr<const PairRuns>>;
+
+bool sameRecords(const std::vector<EpochRecord>& a, const std::vector<EpochRecord>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].epoch != b[i].epoch || a[i].phase != b[i].phase || a[i].steps != b[i].steps ||
+        a[i].reachedGoal != b[i].reachedGoal || a[i].detections != b[i].detections ||
+        std::memcmp(&a[i].estimationError, &b[i].estimationError, sizeof(double)) != 0 ||
+        std::memcmp(&a[i].temperature, &b[i].temperature, sizeof(double)) != 0 ||
+        std::memcmp(&a[i].learningRate, &b[i].learningRate, sizeof(double)) != 0)
+      return false;
+  return true;
+}
+
+// The pair's seeds by runSeeds (the claims read them), and the probe on the first
+// plan.probeSeeds of them: the probed build runs about three times slower. Each probed seed's
+// records must be runSeeds' (Y3), checked here on every run.
+PairRuns runPairProbed(const Scenario& scenario, const RunConfig& config, SeedRange seeds, std::uint64_t probeSeeds,
+                       int threads, const ProgressFn& progress) {
+  PairRuns r;
+  r.all = runSeeds(scenario, config.agent, config.rootSeed, seeds, threads, progress);
+  const SeedRange first{seeds.first, seeds.first + std::min(probeSeeds, seeds.count()) - 1};
+  r.probed = runProbedSeeds(scenario, config.agent, config.rootSeed, first, threads);
+  for (std::size_t i = 0; i < r.probed.size(); ++i)
+    if (!sameRecords(r.probed[i].result.epochs, r.all[i].epochs))
+      throw std::logic_error("the probed run of seed " + std::to_string(r.all[i].seed) + " differs from runSeeds (Y3)");
+  return r;
+}
 
 GridPoint runGridPoint(const StudyContext& ctx, const MechanismPlan& plan, const claims::ClaimsFile& claims,
                        const std::string& folder, const std::string& name, const GridValue& floor,
@@ -129,24 +171,21 @@ GridPoint runGridPoint(const StudyContext& ctx, const MechanismPlan& plan, const
   p.extraInputs = {{"probe", kProbeVersion},
                    {"windows", "pre " + std::to_string(plan.pre.first) + "-" + std::to_string(plan.pre.last) + ", post " +
                                    std::to_string(plan.post.first) + "-" + std::to_string(plan.post.last)},
-                   {"claims_bootstrap", std::to_string(plan.bootstrap)}};
+                   {"claims_bootstrap", std::to_string(plan.bootstrap)},
+                   {"probe_seeds", std::to_string(plan.probeSeeds)}};
   p.runPair = [&](const PlanPair& pair, const RunConfig& config, const Scenario& scenario, SeedRange seeds, int threads,
                   const ProgressFn& progress) {
     const bool varies = std::find(plan.floorAgents.begin(), plan.floorAgents.end(), pair.agent) != plan.floorAgents.end();
     const std::string key = runParamsSha256(config) + " " + std::to_string(seeds.first) + "-" + std::to_string(seeds.last);
-    std::shared_ptr<const std::vector<ProbedSeed>> runs;
+    std::shared_ptr<const PairRuns> runs;
     if (auto it = cache.find(key); it != cache.end()) runs = it->second;
     else {
-      runs = std::make_shared<const std::vector<ProbedSeed>>(
-          runProbedSeeds(scenario, config.agent, config.rootSeed, seeds, threads, progress));
+      runs = std::make_shared<const PairRuns>(runPairProbed(scenario, config, seeds, plan.probeSeeds, threads, progress));
       if (!varies) cache[key] = runs;
     }
-    collected.push_back(aggregate(scenario, pair, config.agent, plan.pre, "pre", *runs));
-    collected.push_back(aggregate(scenario, pair, config.agent, plan.post, "post", *runs));
-    std::vector<SeedResult> results;
-    results.reserve(runs->size());
-    for (const auto& s : *runs) results.push_back(s.result);
-    return results;
+    collected.push_back(aggregate(scenario, pair, config.agent, plan.pre, "pre", runs->all, runs->probed));
+    collected.push_back(aggregate(scenario, pair, config.agent, plan.post, "post", runs->all, runs->probed));
+    return runs->all;
   };
   p.extraOutputs = [&]() -> std::vector<std::pair<std::string, std::string>> {
     std::string body = std::string(kPointHeader) + "\n";

@@ -17,6 +17,7 @@ namespace twofacets::study {
 struct PairMechanism {
   std::string scenario, agent, agentFloor, window;  // window: "pre" or "post"
   int first = 0, last = 0;
+  int probeSeeds = 0;              // the seeds the probe's numbers below come from (Y3)
   int shortest = 0;                // the shortest path of the window's first epoch's maze
   double stepsMean = 0;            // steps per epoch
   double stepsOverShortest = 0;    // mean of steps / that epoch's maze's shortest path
@@ -58,7 +59,7 @@ MechanismResult runMechanism(const StudyContext& ctx, const MechanismPlan& plan,
 inline constexpr const char* kGridHeader =
     "point,floor,gamma,seeds,verdicts,reproduced,not_reproduced,inconclusive,paper_like,defaults";
 inline constexpr const char* kPairsHeader =
-    "point,floor,gamma,scenario,agent,agent_floor,window,first,last,shortest,steps_mean,steps_over_shortest,"
+    "point,floor,gamma,scenario,agent,agent_floor,window,first,last,probe_seeds,shortest,steps_mean,steps_over_shortest,"
     "floor_share,greedy_share,p_greedy,spread,spread_over_floor,gap,gap_over_floor";
 inline constexpr const char* kMechanismVerdictsHeader = "claim,point,verdicts,verdict,effect,ci_low,ci_high,p_adjusted";
 

@@ -94,9 +94,10 @@ MechanismPlan loadMechanismPlan(const std::string& path, const StudyContext& ctx
 
   const TomlTable p{t.get("probe"), path, "[probe]"};
   if (!p.value.is_table()) p.fail(p.value, "probe must be a table: [probe] pre = \"A-B\", post = \"A-B\"");
-  p.allowOnly({"pre", "post"});
+  p.allowOnly({"pre", "post", "seeds"});
   plan.pre = window(p, "pre");
   plan.post = window(p, "post");
+  plan.probeSeeds = static_cast<std::uint64_t>(p.integer("seeds", 1, static_cast<std::int64_t>(kMaxSeeds)));
 
   const TomlTable c{t.get("claims"), path, "[claims]"};
   if (!c.value.is_table()) c.fail(c.value, "claims must be a table: [claims] bootstrap = N, power_replicates = N");

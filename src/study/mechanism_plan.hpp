@@ -26,6 +26,7 @@ struct MechanismPlan {
   std::vector<GridValue> gammas;  // learning.gamma of every agent, increasing
   std::vector<std::string> floorAgents;  // the agents whose floor the grid varies
   EpochRange pre, post;                  // the probe's windows: before and after the change
+  std::uint64_t probeSeeds = 0;          // the probe runs on the first probeSeeds of the range
   std::uint64_t bootstrap = 0;           // the claims' bootstrap replicates at every point
   std::size_t powerReplicates = 0;       // and their power replicates (not shown by the study)
   SeedRange confirmSeeds, confirmTestSeeds;

@@ -115,6 +115,7 @@ MechanismTex mechanismTex(const CsvTable& grid, const CsvTable& pairs) {
     return s;
   };
   const Summary d = summarise(defaults), b = summarise(best);
+  out.defs += define("mech", "post-epochs", d.first + "--" + d.last);
   for (const auto& [name, s] : {std::pair{"default", &d}, std::pair{"best", &b}}) {
     const std::string n = name;
     out.defs += define("mech", n + "-steps", s->steps.text(3));
@@ -126,16 +127,17 @@ MechanismTex mechanismTex(const CsvTable& grid, const CsvTable& pairs) {
     out.defs += define("mech", n + "-gap-over-floor", s->gapOverFloor.text());
   }
 
-  // The paragraph. Y4's reading of the explanation: it is supported when, after the change at
-  // the defaults, every floor agent's greedy probability at the floor is below 0.9 (the choice
-  // is far from greedy), and at the most paper-like point each one's is higher than there.
-  bool farFromGreedy = d.pGreedy.high < 0.9, higherAtBest = best != defaults;
+  // Y4's reading of the explanation, per (scenario, floor agent): it holds where, after the
+  // change at the defaults, the greedy probability at the floor is below 0.9 (far from greedy)
+  // and at the most paper-like point it is higher.
+  std::vector<std::string> holds;
   for (const auto& [key, p] : d.pGreedyOf) {
     const auto it = b.pGreedyOf.find(key);
-    higherAtBest = higherAtBest && it != b.pGreedyOf.end() && it->second > p;
+    if (best != defaults && p < 0.9 && it != b.pGreedyOf.end() && it->second > p)
+      holds.push_back(key.first + " " + key.second);
   }
-  const bool supported = farFromGreedy && higherAtBest;
-  out.defs += define("mech", "supported", supported ? "yes" : "no");
+  out.defs += define("mech", "holds", std::to_string(holds.size()));
+  out.defs += define("mech", "pairs", std::to_string(d.pGreedyOf.size()));
   std::string p;
   p += "At the defaults (floor " + grid.text(defaults, "floor") + ", $\\gamma = " + grid.text(defaults, "gamma") +
        "$), after the change (epochs " + d.first + "--" + d.last + "), the agents whose floor the grid varies take " +
@@ -144,7 +146,7 @@ MechanismTex mechanismTex(const CsvTable& grid, const CsvTable& pairs) {
        " of those steps; a choice uniform between two moves gives 0.5, a greedy one 1); the two best moves that do not "
        "bump are " + d.gap.text() + " apart, " + d.gapOverFloor.text() + " times the temperature (their probability "
        "ratio is $e$ to that power), and the values of all non-bumping moves span " + d.spread.text() +
-       ", mostly the initial values (below 1) of moves never tried. ";
+       " (max minus min). ";
   p += "Over the " + std::to_string(grid.rows.size() - 1) + " points of the grid the most paper-like (rule Y4) is floor " +
        grid.text(best, "floor") + ", $\\gamma = " + grid.text(best, "gamma") + "$, with " + grid.text(best, "reproduced") +
        " of " + std::to_string(claims) + " claims reproduced against " + grid.text(defaults, "reproduced") +
@@ -154,13 +156,15 @@ MechanismTex mechanismTex(const CsvTable& grid, const CsvTable& pairs) {
          " times the shortest path after the change";
   p += ". On the fresh seeds " + grid.text(confirm, "seeds") + ", declared in the plan before the study ran, the same point "
        "reproduces " + grid.text(confirm, "reproduced") + " (confirmatory). ";
-  p += supported ? "The numbers support the explanation: at the defaults the choice at the floor is far from greedy for "
-                   "every agent, and where the claims come back it is closer to greedy for each of them."
-                 : "By rule Y4's reading the numbers do not support the explanation as stated: " +
-                       std::string(farFromGreedy ? "the greedy probability is not higher at the most paper-like point "
-                                                   "for every agent."
-                                                 : "at the defaults the choice at the floor is greedy (probability 0.9 or "
-                                                   "more) for some agent.");
+  p += "By rule Y4 (greedy probability below 0.9 at the defaults, higher at the most paper-like point) the "
+       "explanation holds for " + std::to_string(holds.size()) + " of the " + std::to_string(d.pGreedyOf.size()) +
+       " (scenario, agent) pairs whose floor the grid varies";
+  if (!holds.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < holds.size(); ++i) list += (i ? ", " : "") + holds[i];
+    p += " (" + escape(list) + ")";
+  }
+  p += ".";
   out.defs += define("mech", "paragraph", p);
 
   // The heat maps: panel 1 the reproduced claims; then one per (scenario, floor agent), the
@@ -173,7 +177,7 @@ MechanismTex mechanismTex(const CsvTable& grid, const CsvTable& pairs) {
   const auto firstPoint = grid.text(0, "point");
   for (const auto& [key, row] : floorAgentRows(pairs, firstPoint, "post")) {
     (void)row;
-    Panel panel{key.first + " " + key.second + ": post-change steps / shortest", {}};
+    Panel panel{key.first + " " + key.second, {}};
     for (std::size_t g = 0; g < grid.rows.size(); ++g) {
       if (g == confirm) continue;
       const auto rows = floorAgentRows(pairs, grid.text(g, "point"), "post");

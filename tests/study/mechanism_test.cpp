@@ -29,6 +29,7 @@ floor_agents = ["rbdae"]
 [probe]
 pre = "41-80"
 post = "81-200"
+seeds = 50
 [claims]
 bootstrap = 200
 power_replicates = 10
@@ -47,6 +48,7 @@ TEST(MechanismPlan, ReadsTheGrid) {
   EXPECT_EQ(gridPointId(plan.floors[0], plan.gammas[1]), "f0.01-g0.999");
   EXPECT_EQ(plan.floorAgents, std::vector<std::string>{"rbdae"});
   EXPECT_EQ(plan.post.first, 81);
+  EXPECT_EQ(plan.probeSeeds, 50u);
   EXPECT_EQ(plan.bootstrap, 200u);
   EXPECT_EQ(plan.confirmSeeds.first, 100u);
   EXPECT_EQ(gridAgentSets(plan, plan.floors[0]).front().second, std::vector<std::string>{"temperature.floor=0.01"});
@@ -85,6 +87,7 @@ TEST(MechanismPlan, RefusesBadPlansAtTheirPosition) {
   refused("post = \"81-200\"", "post = \"81-900\"", "ends after epoch 200");
   refused("post = \"81-200\"", "post = \"x\"", "expected A-B");
   refused("bootstrap = 200", "bootstrap = 5", "whole number from 100");
+  refused("seeds = 50", "seeds = 0", "whole number from 1");
   refused("test_seeds = \"110-119\"", "test_seeds = \"105-119\"", "overlaps seeds");
   refused("[claims]\nbootstrap = 200\npower_replicates = 10\n", "", "lacks the key 'claims'");
 }

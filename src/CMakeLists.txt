@@ -21,7 +21,7 @@ target_sources(twofacets_core PRIVATE maze/generate.cpp
   study/csv.cpp study/toml_fields.cpp study/register.cpp study/point.cpp study/sensitivity_plan.cpp
   study/sensitivity.cpp study/robustness_plan.cpp study/statement_quotes.cpp study/robustness.cpp)  # issue 4 items 6-7
 target_sources(twofacets_core PRIVATE tex/latex.cpp tex/csv_table.cpp tex/claims_table.cpp tex/register_table.cpp
-  tex/figures.cpp tex/provenance.cpp tex/findings.cpp tex/studies.cpp)  # the generated report (issue 5)
+  tex/figures.cpp tex/provenance.cpp tex/findings.cpp tex/studies.cpp tex/discussion.cpp)  # the generated report (issue 5)
 target_sources(twofacets_core PRIVATE study/mechanism_probe.cpp study/mechanism_plan.cpp study/mechanism.cpp
   tex/mechanism.cpp)  # the mechanism study (issue 13 item 3)
 add_dependencies(twofacets_core twofacets_version_info)

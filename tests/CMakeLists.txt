@@ -23,6 +23,7 @@ twofacets_area_tests(detect unit detector statistics)
 twofacets_area_tests(config unit settings params spec_register toml_utf8)
 twofacets_area_tests(run unit runner sweep output golden reference_runner)
 twofacets_area_tests(study unit study mechanism_probe mechanism)
+twofacets_area_tests(report unit discussion)  # the Discussion's facets (tex/discussion.hpp)
 target_compile_definitions(mechanism_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
 foreach(suite IN ITEMS seal staged_files output study)
   target_link_libraries(${suite}_test PRIVATE nlohmann_json::nlohmann_json)  # sealed manifests

@@ -14,6 +14,7 @@
 #include "run/output.hpp"
 #include "run/plan.hpp"
 #include "tex/claims_table.hpp"
+#include "tex/discussion.hpp"
 #include "tex/figures.hpp"
 #include "tex/findings.hpp"
 #include "tex/latex.hpp"
@@ -30,6 +31,7 @@ struct TexOptions {
   std::string out, spec, figures = "reproduce/figures.toml", legends = "report/legends.toml";
   std::string verdicts, claims, aa, registerFile, versions, command, date, findings, results, calibration, study;
   std::vector<std::string> manifests, values;
+  std::string facets, confirm, shares;
 };
 
 // Every file of the command, or none (core/staged_files.hpp).
@@ -89,6 +91,13 @@ Action addTex(CLI::App& app) {
   mech->add_option("--study", o->study, "Output folder of `twofacets mechanism`")->required();
   outOption(mech);
 
+  auto* disc = cmd->add_subcommand("discussion", "discussion.tex, discussion-table.tex: the claims by facet of the thesis");
+  disc->add_option("--facets", o->facets, "Facets file (report/facets.toml)")->required();
+  disc->add_option("--verdicts", o->verdicts, "Verdicts CSV written by `twofacets claims`")->required();
+  disc->add_option("--confirm", o->confirm, "confirm-verdicts.csv of `twofacets sensitivity`");
+  disc->add_option("--shares", o->shares, "shares.csv of `twofacets robustness`");
+  outOption(disc);
+
   return [=]() -> int {
     const std::string spec = specDir(o->spec);
     tex::Files files;
@@ -147,6 +156,17 @@ Action addTex(CLI::App& app) {
     } else if (rob->parsed()) {
       files["robustness.tex"] =
           withHeader("Robustness study", o->study, tex::robustnessTex(tex::readCsvTable(o->study + "/shares.csv")));
+    }
+    if (disc->parsed()) {
+      std::optional<tex::CsvTable> confirm, shares;
+      if (!o->confirm.empty()) confirm = tex::readCsvTable(o->confirm);
+      if (!o->shares.empty()) shares = tex::readCsvTable(o->shares);
+      const auto t = tex::discussionTex(tex::readFacets(o->facets), o->facets, tex::readCsvTable(o->verdicts), confirm,
+                                        shares);
+      const std::string inputs = o->facets + ", " + o->verdicts + (confirm ? ", " + o->confirm : "") +
+                                 (shares ? ", " + o->shares : "");
+      files["discussion.tex"] = withHeader("Discussion: the claims by facet", inputs, t.defs);
+      files["discussion-table.tex"] = withHeader("Rows of the facets table", inputs, t.table);
     }
     writeAll(o->out, files);
     return 0;

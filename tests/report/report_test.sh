@@ -46,9 +46,11 @@ done
 grep -qE "Figure $((figs + 1)): " "$tmp/flat.txt" && fail "more than $figs figure captions"
 pictures=$( (grep -o '\\input{[^}]*}' "$tmp/report/gen/figures.tex"; grep -o '\\input{\(mazes\|plot-[a-z]*\)}' "$src/report/report.tex") \
             | sed 's/\\input{\(.*\)}/\1/')
+# pdflatex's log breaks its lines at 79 characters, so a long path may be split: join them.
+tr -d '\n' < "$tmp/report/report.log" > "$tmp/report.log.joined"
 for p in $pictures; do
   [ -s "$tmp/report/gen/fig/$p.pdf" ] || fail "picture $p.pdf was not drawn"
-  grep -q "fig/$p.pdf" "$tmp/report/report.log" || fail "pdflatex did not include $p.pdf"
+  grep -qF "fig/$p.pdf" "$tmp/report.log.joined" || fail "pdflatex did not include $p.pdf"
 done
 
 # Claims: each id of the CSV at the start of a line of the claims table, followed by its

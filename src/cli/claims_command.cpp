@@ -11,6 +11,7 @@ namespace twofacets::cli {
 namespace {
 struct ClaimsOptions : ResultsFlags {
   std::size_t powerReplicates = 2000;
+  bool noMde = false;
 };
 }  // namespace
 
@@ -20,12 +21,15 @@ Action addClaims(CLI::App& app) {
   addResultsFlags(cmd, *o, "Verdicts CSV; a .json sidecar with the details is written next to it", true);
   addThreadsFlag(cmd, o->threads, threadsOver("claims"));
   addPowerReplicatesFlag(cmd, o->powerReplicates);
+  cmd->add_flag("--no-mde", o->noMde,
+                "Skip the minimal-detectable-effect search (mde nan, informative 'not computed'), as the studies do");
   return [o]() -> int {
     const ResultsInputs in = resolveResultsFlags(*o, o->powerReplicates, "--power-replicates", true);
     claims::EvaluateOptions options;
     options.rootSeed = in.rootSeed;
     options.powerReplicates = o->powerReplicates;
     options.threads = in.threads;
+    options.mde = !o->noMde;
     const auto ev = claims::evaluateClaims(in.claims, o->results, options);
     createParentFolder(o->out, "--out");
     writeFilesTogether( {{o->out, claims::claimsCsv(ev)}, {claims::sidecarPath(o->out), claims::claimsJson(ev)}});

@@ -108,16 +108,8 @@ MechanismPlan loadMechanismPlan(const std::string& path, const StudyContext& ctx
   const TomlTable f{t.get("confirm"), path, "[confirm]"};
   if (!f.value.is_table()) f.fail(f.value, "confirm must be a table: [confirm] seeds = \"A-B\", test_seeds = \"A-B\"");
   f.allowOnly({"seeds", "test_seeds"});
-  auto range = [&](const std::string& key) {
-    try {
-      return parseSeedRange(f.text(key), key);
-    } catch (const InputError& e) {
-      if (std::string(e.what()).rfind(tomlWhere(f.get(key), path), 0) == 0) throw;
-      f.fail(f.get(key), e.what());
-    }
-  };
-  plan.confirmSeeds = range("seeds");
-  plan.confirmTestSeeds = range("test_seeds");
+  plan.confirmSeeds = f.seedRange("seeds");
+  plan.confirmTestSeeds = f.seedRange("test_seeds");
   plan.confirmWhere = tomlWhere(f.value, path);
   if (plan.confirmSeeds.first <= plan.confirmTestSeeds.last && plan.confirmTestSeeds.first <= plan.confirmSeeds.last)
     f.fail(f.get("test_seeds"), "test_seeds overlaps seeds; keep them apart so neither reuses the other's streams");

@@ -89,9 +89,7 @@ RobustnessPlan loadRobustnessPlan(const std::string& path, const claims::ClaimsF
   plan.sha256 = sha256File(path);
   plan.triples = static_cast<std::uint64_t>(t.integer("triples", 1, 1'000'000));
   plan.generatorSeed = static_cast<std::uint64_t>(t.integer("generator_seed", 0, INT64_MAX));
-  const auto& seeds = t.get("seeds");
-  if (!seeds.is_string()) t.fail(seeds, "key 'seeds' must be a string \"A-B\"");
-  plan.seeds = parseSeedRange(seeds.as_string().str, tomlWhere(seeds, path) + ": seeds");
+  plan.seeds = t.seedRange("seeds");
   std::set<std::string> seen;
   for (const auto* v : t.tables("derive")) {
     plan.derivations.push_back(readDerivation(TomlTable{*v, path, "[[derive]]"}, claims, mazeStems));

@@ -102,14 +102,7 @@ SensitivityPlan loadSensitivityPlan(const std::string& path, const StudyContext&
   const TomlTable c{t.get("confirm"), path, "[confirm]"};
   if (!c.value.is_table()) c.fail(c.value, "confirm must be a table: [confirm] seeds = \"A-B\", test_seeds = \"A-B\"");
   c.allowOnly({"seeds", "test_seeds"});
-  auto range = [&](const std::string& key) {
-    try {
-      return parseSeedRange(c.text(key), key);
-    } catch (const InputError& e) {
-      c.fail(c.get(key), e.what());
-    }
-  };
-  plan.confirm = {range("seeds"), range("test_seeds"), tomlWhere(c.value, path)};
+  plan.confirm = {c.seedRange("seeds"), c.seedRange("test_seeds"), tomlWhere(c.value, path)};
   if (plan.confirm.seeds.first <= plan.confirm.testSeeds.last && plan.confirm.testSeeds.first <= plan.confirm.seeds.last)
     c.fail(c.get("test_seeds"), "test_seeds overlaps seeds; keep them apart so neither reuses the other's streams");
   return plan;

@@ -35,6 +35,11 @@ std::string TomlTable::text(const std::string& key) const {
   return v.as_string().str;
 }
 
+SeedRange TomlTable::seedRange(const std::string& key) const {
+  const std::string range = text(key);
+  return parseSeedRange(range, tomlWhere(get(key), file) + ": " + key);
+}
+
 std::int64_t TomlTable::integer(const std::string& key, std::int64_t min, std::int64_t max) const {
   const auto& v = get(key);
   if (!v.is_integer() || v.as_integer() < min || v.as_integer() > max)

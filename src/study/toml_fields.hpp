@@ -9,6 +9,8 @@
 
 #include <toml.hpp>
 
+#include "run/sweep.hpp"
+
 namespace twofacets::study {
 
 struct TomlTable {
@@ -23,6 +25,8 @@ struct TomlTable {
   std::string text(const std::string& key) const;
   std::int64_t integer(const std::string& key, std::int64_t min, std::int64_t max) const;
   double number(const std::string& key, double min, double max) const;  // ints accepted
+  // A seed range "A-B" (parseSeedRange), its errors at the value's file:line:col.
+  SeedRange seedRange(const std::string& key) const;
   // An array of strings (may be empty if allowEmpty), each with its value for messages.
   std::vector<std::pair<std::string, const toml::value*>> texts(const std::string& key, bool allowEmpty) const;
   // An array of tables ([[name]]); missing gives none.

@@ -5,34 +5,12 @@
 # computed again, --threads invariance, and one-line errors with exit status 2.
 # Usage: mechanism_test.sh TWOFACETS SPEC_DIR REPRODUCE_DIR DATA_DIR (tests/data)
 set -u
-BIN=$(realpath "$1")
-SPEC=$(realpath "$2")
-REPRO=$(realpath "$3")
-DATA=$(realpath "$4")
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
-cd "$WORK" || exit 1
-failures=0
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
-ok() { echo "ok: $*"; }
+# shellcheck source=study_script_lib.sh
+source "$(dirname "$0")/study_script_lib.sh"
 
 PLAN=$DATA/plans/tiny_mechanism.toml
 COMMON=(--figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC")
 mech() { "$BIN" mechanism --plan "$PLAN" "${COMMON[@]}" --seeds 0-4 "$@"; }
-rows() { tail -n +2 "$1" | grep -v '^# twofacets-seal '; }
-expect_error() {
-  local pattern=$1 what=$2
-  shift 2
-  "$@" >/dev/null 2>err.txt
-  local rc=$?
-  if [ "$rc" -ne 2 ]; then fail "$what: exit $rc, expected 2"; return; fi
-  if [ "$(wc -l <err.txt)" -ne 1 ]; then fail "$what: not one line: $(cat err.txt)"; return; fi
-  if ! grep -Eq "$pattern" err.txt; then fail "$what: '$(cat err.txt)' does not match $pattern"; return; fi
-  ok "$what"
-}
 
 mech --out m1 --threads 2 >out.txt 2>err.txt || fail "mechanism failed: $(tail -1 err.txt)"
 [ "$(head -1 m1/grid.csv)" = "point,floor,gamma,seeds,verdicts,reproduced,not_reproduced,inconclusive,paper_like,defaults" ] ||

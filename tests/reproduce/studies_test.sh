@@ -5,38 +5,14 @@
 # errors with exit status 2 for bad flags and plan entries.
 # Usage: studies_test.sh TWOFACETS SPEC_DIR REPRODUCE_DIR DATA_DIR (tests/data)
 set -u
-BIN=$(realpath "$1")
-SPEC=$(realpath "$2")
-REPRO=$(realpath "$3")
-DATA=$(realpath "$4")
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
-cd "$WORK" || exit 1
-failures=0
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
-ok() { echo "ok: $*"; }
+# shellcheck source=study_script_lib.sh
+source "$(dirname "$0")/study_script_lib.sh"
 
 COMMON=(--figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --seeds 0-4 --power-replicates 100)
 sens() { "$BIN" sensitivity --plan "$DATA/plans/tiny_sensitivity.toml" "${COMMON[@]}" "$@"; }
 robust() { "$BIN" robustness --plan "$REPRO/robustness.toml" "${COMMON[@]}" --triples 2 "$@"; }
 
-# expect_error PATTERN WHAT command...: exit status 2 and one line on stderr matching PATTERN.
-expect_error() {
-  local pattern=$1 what=$2
-  shift 2
-  "$@" >/dev/null 2>err.txt
-  local rc=$?
-  if [ "$rc" -ne 2 ]; then fail "$what: exit $rc, expected 2"; return; fi
-  if [ "$(wc -l <err.txt)" -ne 1 ]; then fail "$what: not one line: $(cat err.txt)"; return; fi
-  if ! grep -Eq "$pattern" err.txt; then fail "$what: '$(cat err.txt)' does not match $pattern"; return; fi
-  ok "$what"
-}
 
-# The data rows of a sealed table: no header, no seal line (spec/algorithms.md O5).
-rows() { tail -n +2 "$1" | grep -v '^# twofacets-seal '; }
 
 # --- sensitivity -------------------------------------------------------------------------
 sens --out s1 --threads 2 >out.txt 2>err.txt || fail "sensitivity failed: $(tail -1 err.txt)"

@@ -85,7 +85,8 @@ MechanismPlan loadMechanismPlan(const std::string& path, const StudyContext& ctx
   plan.gammas = axis(g, "gamma", 0.0, 1.0, false, "(0, 1)");
   std::set<std::string> seen;
   const auto pairs = ctx.plan.pairs();
-  for (const auto& [agent, at] : g.texts("floor_agents", false)) {
+  for (const auto& [name, at] : g.texts("floor_agents", false)) {
+    const std::string agent = name;  // clang 14 cannot capture a structured binding in a lambda
     if (!seen.insert(agent).second) g.fail(*at, "agent '" + agent + "' is named twice");
     if (std::none_of(pairs.begin(), pairs.end(), [&](const PlanPair& p) { return p.agent == agent; }))
       g.fail(*at, "agent '" + agent + "' is run by no pair of " + ctx.plan.file);

@@ -10,7 +10,8 @@ add_library(twofacets_core
   run/runner.cpp run/sweep.cpp run/output.cpp)
 target_sources(twofacets_core PRIVATE run/plan.cpp run/chunks.cpp run/sweep_job.cpp run/merge.cpp)
 add_library(twofacets::core ALIAS twofacets_core)
-target_sources(twofacets_core PRIVATE run/reference_runner.cpp)  # the literal reading (tests/run/reference_runner_test)
+target_sources(twofacets_core PRIVATE run/reference_runner.cpp  # the literal reading (tests/run/reference_runner_test)
+  learn/dyna_model.cpp run/steps_output.cpp)  # the textbook's learners and protocol (issue 14)
 target_sources(twofacets_core PRIVATE
   stats/descriptive.cpp stats/t_tests.cpp stats/rank_sum.cpp stats/mann_whitney.cpp stats/wilcoxon.cpp
   stats/holm.cpp stats/bootstrap.cpp stats/clopper_pearson.cpp stats/resampled_location.cpp stats/location_bootstrap.cpp

@@ -12,6 +12,7 @@
 #include "run/identity.hpp"
 #include "run/output.hpp"
 #include "run/run_folder.hpp"
+#include "run/steps_output.hpp"
 #include "run/sweep.hpp"
 
 namespace twofacets::cli {
@@ -27,9 +28,9 @@ struct RunOptions {
 
 Action addRun(CLI::App& app, const std::vector<std::string>& argv) {
   auto o = std::make_shared<RunOptions>();
-  auto* cmd = app.add_subcommand("run", "Run seeds of one agent on one scenario; write epochs.csv and manifest.json");
-  cmd->add_option("--scenario", o->scenario, "Scenario name in spec/scenarios (S1, S2) or a .toml file")->required();
-  cmd->add_option("--agent", o->agent, "Agent preset in spec/agents (q_tmin0.05, q_tmin1.5, q_tmin2, rbe, dae, rbdae) or a .toml file")->required();
+  auto* cmd = app.add_subcommand("run", "Run seeds of one agent on one scenario; write epochs.csv (steps.csv under a time-step budget) and manifest.json");
+  cmd->add_option("--scenario", o->scenario, "Scenario name in spec/scenarios (S1, S2, blocking, shortcut) or a .toml file")->required();
+  cmd->add_option("--agent", o->agent, "Agent preset in spec/agents (q_tmin0.05, q_tmin1.5, q_tmin2, rbe, dae, rbdae, egreedy_q, dynaq, dynaq_plus, action_bonus) or a .toml file")->required();
   cmd->add_option("--set", o->sets, "Override a parameter, key=value (keys: spec/agents/base.toml, spec/scenarios/base.toml); repeatable");
   cmd->add_option("--seeds", o->seeds, "Seed range A-B, inclusive")->capture_default_str();
   addThreadsFlag(cmd, o->threads, "Worker threads, 0 to 1024 (0: all cores)");
@@ -41,7 +42,9 @@ Action addRun(CLI::App& app, const std::vector<std::string>& argv) {
     const int threads = resolveThreads(o->threads, "--threads");
     const SeedRange seeds = parseSeedRange(o->seeds, "--seeds");
     const RunConfig config = resolveRun(specDir(o->spec), o->scenario, o->agent, o->sets);
-    requireResultsFit(seeds, config.scenario.epochs, "--seeds");
+    const bool budget = config.scenario.timeBudget();  // P5: steps.csv instead of epochs.csv (O9)
+    if (budget) requireStepsFit(seeds, config.scenario.budgetSteps, "--seeds");
+    else requireResultsFit(seeds, config.scenario.epochs, "--seeds");
     const Scenario scenario = buildScenario(config.scenario);
     std::error_code ec;
     std::filesystem::create_directories(o->out, ec);
@@ -56,10 +59,12 @@ Action addRun(CLI::App& app, const std::vector<std::string>& argv) {
                      static_cast<unsigned long long>(total));
         if (done == total) std::fprintf(stderr, "\n");
       };
-    std::string csv =
-        sealCsv(runEpochsCsv(scenario, config.agent, config.rootSeed, seeds, threads, progress), runParamsSha256(config));
-    std::string manifest = manifestJson(config, seeds, threads, argv, csv);
-    writeRunFolder(o->out, o->replace, "--out", std::move(csv), std::move(manifest));
+    const std::string params = runParamsSha256(config);
+    std::string csv = budget ? sealCsv(runStepsCsv(scenario, config.agent, config.rootSeed, seeds, threads, progress), params)
+                             : sealCsv(runEpochsCsv(scenario, config.agent, config.rootSeed, seeds, threads, progress), params);
+    std::string manifest = budget ? stepsManifestJson(config, seeds, threads, argv, csv)
+                                  : manifestJson(config, seeds, threads, argv, csv);
+    writeRunFolder(o->out, o->replace, "--out", budget ? "steps.csv" : "epochs.csv", std::move(csv), std::move(manifest));
     return 0;
   };
 }

@@ -1,5 +1,6 @@
 #include "config/params.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <stdexcept>
@@ -110,7 +111,34 @@ AgentParams agentFromSettings(const std::string& name, const Settings& s) {
   d.clear = c.choice<DetectClear>("detector.clear", parseDetectClear);
   d.when = c.choice<DetectWhen>("detector.when", parseDetectWhen);
   d.resetRate = s.boolean("detector.reset_rate");
+  p.recency.kappa = c.number("recency.kappa", 0, kInf, false, false);
+  p.recency.shape = c.choice<BonusShape>("recency.shape", [](std::string_view v) {
+    if (v == "linear") return BonusShape::Linear;
+    if (v == "sqrt") return BonusShape::Sqrt;
+    throw std::invalid_argument("expected linear or sqrt");
+  });
+  p.recency.inSelection = s.boolean("recency.in_selection");
+  p.recency.inPlanning = s.boolean("recency.in_planning");
+  p.explore.rule = c.choice<SelectionRule>("explore.rule", [](std::string_view v) {
+    if (v == "boltzmann") return SelectionRule::Boltzmann;
+    if (v == "epsilon_greedy") return SelectionRule::EpsilonGreedy;
+    throw std::invalid_argument("expected boltzmann or epsilon_greedy");
+  });
+  p.explore.epsilon = c.number("explore.epsilon", 0, 1, false, false);
+  p.planning.enabled = s.boolean("planning.enabled");
+  p.planning.steps = c.integer("planning.steps", 0, 100000);
+  p.planning.untried = s.boolean("planning.untried");
+  if (p.recency.inPlanning && p.recency.enabled && !p.planning.enabled)
+    s.reject("recency.in_planning", "a planning bonus needs planning.enabled = true");
   return p;
+}
+
+double RecencyParams::bonus(double r) const { return shape == BonusShape::Linear ? weight * r : kappa * std::sqrt(r); }
+
+bool needsComposedLoop(const AgentParams& a, const ScenarioParams& s) {
+  const auto& r = a.recency;
+  const bool paperBonus = !r.enabled || (r.shape == BonusShape::Linear && r.inSelection && !r.inPlanning);
+  return a.explore.rule != SelectionRule::Boltzmann || a.planning.enabled || !paperBonus || s.timeBudget();
 }
 
 ScenarioParams scenarioFromSettings(const std::string& name, const Settings& s) {
@@ -130,6 +158,10 @@ ScenarioParams scenarioFromSettings(const std::string& name, const Settings& s) 
   p.rewards.goal = c.number("reward.goal", 0, 1e6, true, false);
   p.rewards.bump = c.number("reward.bump", -1e6, p.rewards.move, false, false);
   p.path = c.choice<PathReading>("metrics.path", parsePathReading);
+  p.budgetSteps = c.integer("budget.steps", 0, 1000000000);
+  p.changeAfterSteps = c.integer("budget.change_after", 0, 1000000000);
+  if (p.timeBudget() && p.changeAfterSteps > p.budgetSteps)
+    s.reject("budget.change_after", "must be at most budget.steps (" + std::to_string(p.budgetSteps) + ")");
   return p;
 }
 

@@ -63,6 +63,19 @@ void Settings::overlay(const Settings& upper) {
   }
 }
 
+Settings Settings::takePrefix(const std::string& prefix) {
+  Settings out;
+  for (auto it = entries_.begin(); it != entries_.end();) {
+    if (it->first.starts_with(prefix)) {
+      out.entries_.emplace(it->first.substr(prefix.size()), it->second);
+      it = entries_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  return out;
+}
+
 bool Settings::trySet(const std::string& key, const std::string& value) {
   auto it = entries_.find(key);
   if (it == entries_.end()) return false;

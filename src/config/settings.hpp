@@ -28,6 +28,9 @@ class Settings {
   // Applies "key=value" if the key is known here; returns false (and changes nothing) if not.
   // A value that does not parse as the key's type is an error naming the flag.
   bool trySet(const std::string& key, const std::string& value);
+  // Removes the keys that start with `prefix` and returns them with the prefix cut off
+  // ("agent.learning.gamma" under "agent." becomes "learning.gamma"), origins kept.
+  Settings takePrefix(const std::string& prefix);
 
   bool has(const std::string& key) const { return entries_.count(key) != 0; }
   double number(const std::string& key) const;  // finite; ints accepted

@@ -44,8 +44,10 @@ Layered loadLayer(const std::string& folder, const std::string& arg, const std::
   const std::string name = fs::path(file).stem().string();
   if (const std::string why = nameProblem(name); !why.empty())
     throw InputError(flag + " " + arg + ": the " + what + "'s " + why + " (spec/algorithms.md R1)");
-  Layered l{name, Settings::fromFile(base), {base, file}};
-  l.settings.overlay(Settings::fromFile(file));
+  Layered l{name, Settings::fromFile(base), {base, file}, {}};
+  Settings upper = Settings::fromFile(file);
+  if (std::string_view(what) == "scenario") l.agentOverlay = upper.takePrefix("agent.");
+  l.settings.overlay(upper);
   return l;
 }
 
@@ -74,6 +76,7 @@ RunConfig resolveRun(const std::string& specDir, const std::string& scenarioArg,
                      const std::string& agentArg, const std::vector<std::string>& sets) {
   RunConfig c{{}, {}, loadAgentSettings(specDir, agentArg, "--agent"),
               loadScenarioSettings(specDir, scenarioArg, "--scenario"), 0, {}};
+  c.agentLayer.settings.overlay(c.scenarioLayer.agentOverlay);  // P5: the scenario's protocol
   applySets(sets, c.agentLayer, c.scenarioLayer);
   c.agent = agentFromSettings(c.agentLayer.name, c.agentLayer.settings);
   c.scenario = scenarioFromSettings(c.scenarioLayer.name, c.scenarioLayer.settings);

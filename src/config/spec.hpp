@@ -15,6 +15,9 @@ struct Layered {
   std::string name;                // preset or scenario name (the file's stem)
   Settings settings;               // base, then the file, then --set
   std::vector<std::string> files;  // every file read, for the manifest's hashes
+  // A scenario's [agent.*] keys (spec/algorithms.md P5), prefix cut off: its protocol's agent
+  // values, laid over the preset by resolveRun (empty for an agent layer).
+  Settings agentOverlay;
 };
 
 // `arg` is a name under spec/agents (or spec/scenarios) or a path to a .toml file. An unknown

@@ -1,10 +1,14 @@
 #include "run/reference_runner.hpp"
 
+#include <algorithm>
 #include <array>
+#include <optional>
 #include <span>
 
 #include "detect/statistics.hpp"
 #include "explore/boltzmann.hpp"
+#include "explore/epsilon_greedy.hpp"
+#include "learn/dyna_model.hpp"
 #include "explore/recency.hpp"
 #include "learn/q_table.hpp"
 #include "learn/q_update.hpp"
@@ -55,6 +59,21 @@ class LiteralDetector {
   std::vector<std::vector<double>> history_;
 };
 
+// K2-K3: n planning updates from the model, at the current rate (L4 does not advance), each
+// target the model's transition read as L2 (an untried action: reward 0 and V of the state)
+// plus the planning bonus of K3.
+void plan(QTable& q, const DynaModel& model, const AgentParams& agent, const RecencyTable& recency,
+          const Rewards& rewards, double rate, Rng& rng) {
+  const bool bonus = agent.recency.enabled && agent.recency.inPlanning;
+  for (int k = 0; k < agent.planning.steps; ++k) {
+    const ModelSample m = model.sample(agent.planning.untried, rng);
+    double target = m.untried ? 0.0 + agent.gamma * q.value(m.state)
+                              : stepTarget(q, m.state, m.transition, rewards, agent.gamma);
+    if (bonus) target += agent.recency.bonus(recency.value(m.state, m.action));
+    q.at(m.state, m.action) = blend(q.at(m.state, m.action), target, rate);
+  }
+}
+
 }  // namespace
 
 std::vector<EpochRecord> runSeedReference(const Scenario& scenario, const AgentParams& agent, Rng rng,
@@ -67,27 +86,36 @@ std::vector<EpochRecord> runSeedReference(const Scenario& scenario, const AgentP
   QTable q = initialQ(states, agent.qInit, rng);                                   // L1
   RecencyTable recency(states, agent.recency.scope, agent.recency.decay);          // R = 0
   LiteralDetector detector(q, agent.detector);                                      // empty buffers
+  std::optional<DynaModel> model;                                                   // K1: nothing known
+  if (agent.planning.enabled) model.emplace(states);
+  const bool selectionBonus = agent.recency.enabled && agent.recency.inSelection;
   const auto& sched = agent.temperature;
   double t = sched.t0;
   double rate = agent.rate.initial;
   std::vector<EpochRecord> out;
   int counted = 0;
-  for (int epoch = 1; epoch <= sp.epochs; ++epoch) {
-    const MazePhase& phase = scenario.phaseFor(counted + 1);
+  long long taken = 0;  // P5: time steps so far
+  const bool budget = sp.timeBudget();
+  for (int epoch = 1; budget ? taken < sp.budgetSteps : epoch <= sp.epochs; ++epoch) {
+    const MazePhase& phase = budget ? scenario.phaseAtStep(taken) : scenario.phaseFor(counted + 1);  // P5, A13
     const Maze& maze = phase.env.maze();
     if (sched.reset == TemperatureReset::Episode) t = sched.t0;  // A1
     int s = maze.start;
     int steps = 0, detections = 0;
     bool reached = false;
-    while (steps < sp.cap) {
+    const long long cap = budget ? std::min<long long>(sp.cap, sp.budgetSteps - taken) : sp.cap;  // P5
+    while (steps < cap) {
       // P2 steps 1-15.
       std::array<double, kActions> qp{};                                                   // 1
       for (int b = 0; b < kActions; ++b) {
         qp[static_cast<std::size_t>(b)] = q.at(s, b);
-        if (agent.recency.enabled) qp[static_cast<std::size_t>(b)] += agent.recency.weight * recency.value(s, b);  // X1
+        if (selectionBonus) qp[static_cast<std::size_t>(b)] += agent.recency.bonus(recency.value(s, b));  // X1
       }
       const double drawnAt = t;
-      const int a = sampleBoltzmann(std::span<const double, kActions>(qp), t, rng);        // 2, B1
+      const std::span<const double, kActions> row(qp);
+      const int a = agent.explore.rule == SelectionRule::Boltzmann
+                        ? sampleBoltzmann(row, t, rng)                                     // 2, B1
+                        : chooseEpsilonGreedy(row, agent.explore.epsilon, rng);            // 2, B3
       if (agent.recency.enabled) recency.choose(s, a);                                     // 3, X2
       t = nextTemperature(t, sched);                                                       // 4, B2
       steps += 1;                                                                          // 5
@@ -98,6 +126,7 @@ std::vector<EpochRecord> runSeedReference(const Scenario& scenario, const AgentP
       const bool detected =
           agent.detector.enabled && detector.observe(QTable::pair(s, a), target, before, testNow);  // 10, D1-D4
       q.at(s, a) = blend(before, target, rate);                                            // 11, L3
+      const double planningRate = rate;
       rate = nextRate(rate, agent.rate);                                                   // 12, L4
       if (detected) {                                                                      // 13, D5
         detections += 1;
@@ -106,6 +135,10 @@ std::vector<EpochRecord> runSeedReference(const Scenario& scenario, const AgentP
         if (agent.detector.clear == DetectClear::Pair) detector.clear(QTable::pair(s, a));
         else if (agent.detector.clear == DetectClear::All) detector.clearAll();
       }
+      if (model) {                                                                         // 13a, K1-K3
+        model->record(s, a, tr);
+        plan(q, *model, agent, recency, sp.rewards, planningRate, rng);
+      }
       if (trace) (*trace)({epoch, steps, s, a, tr.kind, drawnAt, target, detected});
       s = tr.next;                                                                         // 14
       if (tr.kind == StepKind::Goal) {                                                     // 15
@@ -113,6 +146,7 @@ std::vector<EpochRecord> runSeedReference(const Scenario& scenario, const AgentP
         break;
       }
     }
+    taken += steps;
     if (agent.recency.enabled) recency.endEpoch();  // X3
     if (reached || sp.cappedCounts) counted += 1;   // A13
     const auto phaseIndex = static_cast<std::size_t>(&phase - scenario.phases.data());

@@ -8,7 +8,10 @@
 //   test from the latest ones (D1-D4), with no ring buffer and no shortcut;
 // - the transition is worked out from the maze with neighbour() every step (E1-E2), and the
 //   target is stepTarget (L2).
-// Not used by the command line: it is several times slower than runSeed.
+// It is also the composition of every piece, so it runs what the fast loop does not cover
+// (needsComposedLoop): epsilon-greedy selection (B3), Dyna's model and planning (K1-K3), the
+// square-root bonus and the bonus in planning (X1, K3, A17), the time-step budget (P5). For the
+// paper's agents on the paper's protocol it is the check of runSeed, several times slower.
 #include <vector>
 
 #include "run/runner.hpp"

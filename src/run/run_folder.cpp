@@ -11,7 +11,7 @@ namespace fs = std::filesystem;
 void checkRunFolder(const std::string& dir, bool replace, const std::string& flag) {
   if (replace) return;
   std::string held;
-  for (const char* name : {"epochs.csv", "manifest.json"}) {
+  for (const char* name : {"epochs.csv", "steps.csv", "manifest.json"}) {
     std::error_code ec;
     if (fs::exists(fs::path(dir) / name, ec) || ec) held += (held.empty() ? "" : " and ") + std::string(name);
   }
@@ -20,10 +20,10 @@ void checkRunFolder(const std::string& dir, bool replace, const std::string& fla
                      "); pass --replace to replace them, or choose another folder");
 }
 
-void writeRunFolder(const std::string& dir, bool replace, const std::string& flag, std::string sealedEpochs,
-                    std::string manifest) {
+void writeRunFolder(const std::string& dir, bool replace, const std::string& flag, const std::string& dataName,
+                    std::string sealedData, std::string manifest) {
   StagedFiles files(dir);
-  files.add("epochs.csv", std::move(sealedEpochs));
+  files.add(dataName, std::move(sealedData));
   files.add("manifest.json", std::move(manifest));
   files.commit([&] { checkRunFolder(dir, replace, flag); });
 }

@@ -1,6 +1,6 @@
 #pragma once
-// O8 (spec/algorithms.md): what `run --out DIR` leaves in DIR: epochs.csv and manifest.json,
-// both new or both as they were (core/staged_files.hpp), never one of each.
+// O8 (spec/algorithms.md): what `run --out DIR` leaves in DIR: epochs.csv (or steps.csv, O9) and
+// manifest.json, both new or both as they were (core/staged_files.hpp), never one of each.
 #include <string>
 
 namespace twofacets {
@@ -9,7 +9,8 @@ namespace twofacets {
 // unless `replace`; checked once before the run (so that nothing is computed in vain) and again
 // under the folder's commit lock (two runs into one new folder at once: the second is refused).
 void checkRunFolder(const std::string& dir, bool replace, const std::string& flag);
-void writeRunFolder(const std::string& dir, bool replace, const std::string& flag, std::string sealedEpochs,
-                    std::string manifest);
+// `dataName` is epochs.csv, or steps.csv under the time-step budget (O9).
+void writeRunFolder(const std::string& dir, bool replace, const std::string& flag, const std::string& dataName,
+                    std::string sealedData, std::string manifest);
 
 }  // namespace twofacets

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "core/error.hpp"
+#include "run/reference_runner.hpp"
 #include "run/seed_loop.hpp"
 
 namespace twofacets {
@@ -14,16 +16,24 @@ const MazePhase& Scenario::phaseFor(int epoch) const {
   return phases[i];
 }
 
+const MazePhase& Scenario::phaseAtStep(long long taken) const {
+  std::size_t i = 0;
+  while (i + 1 < phases.size() && phases[i + 1].fromStep <= taken) ++i;
+  return phases[i];
+}
+
 Scenario buildScenario(const ScenarioParams& p) {
   Scenario s{p, {}};
-  auto add = [&](const std::string& file, int from) {
+  auto add = [&](const std::string& file, int from, long long fromStep) {
     const Maze m = loadMaze(file);
     s.phases.push_back({std::filesystem::path(file).stem().string(), Environment(m),
-                        optimalPathCells(m, p.path), from});
+                        optimalPathCells(m, p.path), from, fromStep});
   };
-  add(p.mazeBefore, 1);
-  if (!p.mazeAfter.empty() && p.changeEpoch <= p.epochs) {
-    add(p.mazeAfter, p.changeEpoch);
+  add(p.mazeBefore, 1, 0);
+  // P5: under the time-step budget the change is found by steps taken, never by epoch.
+  if (p.timeBudget() && !p.mazeAfter.empty()) add(p.mazeAfter, std::numeric_limits<int>::max(), p.changeAfterSteps);
+  else if (!p.mazeAfter.empty() && p.changeEpoch <= p.epochs) add(p.mazeAfter, p.changeEpoch, 0);
+  if (s.phases.size() > 1) {
     // The tables are sized by the first maze; a change may move blocks, nothing else.
     const Maze& a = s.phases[0].env.maze();
     const Maze& b = s.phases[1].env.maze();
@@ -65,6 +75,7 @@ auto withLoop(const AgentParams& agent, F&& f) {
 
 std::vector<EpochRecord> runSeed(const Scenario& scenario, const AgentParams& agent, Rng rng,
                                  const TraceSink* trace) {
+  if (needsComposedLoop(agent, scenario.params)) return runSeedReference(scenario, agent, rng, trace);
   auto one = [&]<class Loop>() {
     Loop run(scenario, agent, rng, trace);
     StepState h = run.start();
@@ -80,6 +91,9 @@ std::vector<EpochRecord> runSeed(const Scenario& scenario, const AgentParams& ag
 
 std::vector<EpochRecord> runSeedProbed(const Scenario& scenario, const AgentParams& agent, Rng rng,
                                        const ChoiceSink& probe) {
+  if (needsComposedLoop(agent, scenario.params))
+    throw InputError("the mechanism probe (Y3) runs the paper's agents only; agent '" + agent.name + "' on scenario '" +
+                     scenario.params.name + "' needs the composed loop");
   return withLoop<true>(agent, [&]<class Loop>() {
     Loop run(scenario, agent, rng, nullptr);
     run.probeChoices(&probe);

@@ -19,6 +19,7 @@ struct MazePhase {
   Environment env;
   std::vector<PathCell> path;
   int fromEpoch;
+  long long fromStep = 0;  // P5 (time-step budget): in force from the first epoch boundary with this many steps taken
 };
 
 struct Scenario {
@@ -26,6 +27,8 @@ struct Scenario {
   std::vector<MazePhase> phases;  // ordered by fromEpoch; phases[0].fromEpoch == 1
   // The maze in force for the n-th counted epoch (n = epoch unless capped epochs do not count).
   const MazePhase& phaseFor(int counted) const;
+  // P5: the maze in force for an epoch that starts after `taken` time steps.
+  const MazePhase& phaseAtStep(long long taken) const;
 };
 
 // Loads the mazes a scenario names. Throws InputError for a bad maze file.
@@ -69,7 +72,10 @@ struct ChoiceProbe {
 };
 using ChoiceSink = std::function<void(const ChoiceProbe&)>;
 
-// Runs one seed from its own stream. `trace` (optional) sees every step.
+// Runs one seed from its own stream. `trace` (optional) sees every step. An agent or protocol
+// the fast loop does not cover (needsComposedLoop, config/params.hpp) runs the literal
+// composition of run/reference_runner.hpp instead; with the time-step budget (P5) the number
+// of records varies from seed to seed and the last one is the epoch the budget cut off.
 std::vector<EpochRecord> runSeed(const Scenario& scenario, const AgentParams& agent, Rng rng,
                                  const TraceSink* trace = nullptr);
 

@@ -111,7 +111,7 @@ else
 fi
 
 # --- Malformed inputs ----------------------------------------------------------------------
-input_error preset "unknown agent preset 'nope' (known: dae, q_tmin0.05, q_tmin1.5, q_tmin2, rbdae, rbe)" \
+input_error preset "unknown agent preset 'nope' (known: action_bonus, dae, dynaq, dynaq_plus, egreedy_q, q_tmin0.05, q_tmin1.5, q_tmin2, rbdae, rbe)" \
   run --scenario S1 --agent nope
 input_error scenario_name "unknown scenario 'S7'" run --scenario S7 --agent rbe
 input_error set_key "--set temperature.t9=1: unknown key 'temperature.t9'" \

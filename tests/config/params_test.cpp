@@ -176,10 +176,10 @@ TEST(Params, ChoiceValues) {
 
 TEST(Params, UnknownPresetListsTheKnownOnes) {
   EXPECT_EQ(resolveError({}, "nope"),
-            "--agent: unknown agent preset 'nope' (known: dae, q_tmin0.05, q_tmin1.5, q_tmin2, rbdae, rbe)");
+            "--agent: unknown agent preset 'nope' (known: action_bonus, dae, dynaq, dynaq_plus, egreedy_q, q_tmin0.05, q_tmin1.5, q_tmin2, rbdae, rbe)");
   EXPECT_THAT(resolveError({}, "base"), StartsWith("--agent: unknown agent preset 'base' (known: "));
-  EXPECT_EQ(resolveError({}, "rbe", "S9"), "--scenario: unknown scenario 'S9' (known: S1, S2)");
-  EXPECT_EQ(knownNames(specDir() + "/scenarios"), (std::vector<std::string>{"S1", "S2"}));
+  EXPECT_EQ(resolveError({}, "rbe", "S9"), "--scenario: unknown scenario 'S9' (known: S1, S2, blocking, shortcut)");
+  EXPECT_EQ(knownNames(specDir() + "/scenarios"), (std::vector<std::string>{"S1", "S2", "blocking", "shortcut"}));
 }
 
 TEST(Params, MissingPresetOrScenarioFile) {

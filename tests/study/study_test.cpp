@@ -50,7 +50,7 @@ TEST(StudyPoint, InMemoryTableEqualsTheTableReadFromEpochsCsv) {
   const std::string path = dir.path() + "/S2/rbdae/epochs.csv";
   std::string sealed = sealCsv(epochsCsv(s, c.agent, results), runParamsSha256(c));
   std::string manifest = manifestJson(c, {3, 7}, 2, {"test"}, sealed);
-  writeRunFolder(dir.path() + "/S2/rbdae", false, "--out", sealed, manifest);
+  writeRunFolder(dir.path() + "/S2/rbdae", false, "--out", "epochs.csv", sealed, manifest);
   const auto fromFile = claims::readEpochTable(path, "S2", "rbdae");
   const auto inMemory = epochTableOf(path, "S2", "rbdae", results);
   EXPECT_EQ(inMemory.seeds, fromFile.seeds);

@@ -18,6 +18,7 @@ target_sources(twofacets_core PRIVATE
   claims/claim.cpp claims/claims_file.cpp claims/epochs_table.cpp claims/per_seed.cpp claims/significance.cpp
   claims/verdict.cpp claims/power.cpp claims/aa.cpp claims/parallel.cpp claims/evaluate.cpp claims/report.cpp
   claims/curves.cpp claims/root_seed.cpp)
+target_sources(twofacets_core PRIVATE claims/steps_table.cpp)  # steps.csv read back (issue 14 item 3)
 target_sources(twofacets_core PRIVATE maze/generate.cpp
   study/csv.cpp study/toml_fields.cpp study/register.cpp study/point.cpp study/sensitivity_plan.cpp
   study/sensitivity.cpp study/robustness_plan.cpp study/statement_quotes.cpp study/robustness.cpp)  # issue 4 items 6-7

@@ -19,6 +19,9 @@ twofacets_area_tests(env unit environment)
 # src/run/reference_runner.cpp agree bit for bit (docs/performance.md).
 twofacets_area_tests(explore unit boltzmann recency boltzmann_screen)
 twofacets_area_tests(learn unit q_update temperature)
+# issue 14: B3 (epsilon-greedy), K1-K2 (Dyna's model), K3's planning bonus worked by hand.
+twofacets_area_tests(explore unit epsilon_greedy)
+twofacets_area_tests(learn unit dyna_model planning_bonus)
 twofacets_area_tests(detect unit detector statistics)
 twofacets_area_tests(config unit settings params spec_register toml_utf8)
 twofacets_area_tests(run unit runner sweep output golden reference_runner)

@@ -26,6 +26,7 @@ target_sources(twofacets_core PRIVATE tex/latex.cpp tex/csv_table.cpp tex/claims
   tex/figures.cpp tex/provenance.cpp tex/findings.cpp tex/studies.cpp tex/discussion.cpp)  # the generated report (issue 5)
 target_sources(twofacets_core PRIVATE study/mechanism_probe.cpp study/mechanism_plan.cpp study/mechanism.cpp
   tex/mechanism.cpp)  # the mechanism study (issue 13 item 3)
+target_sources(twofacets_core PRIVATE study/cross.cpp)  # the cross-comparison (issue 14 item 3)
 add_dependencies(twofacets_core twofacets_version_info)
 target_compile_features(twofacets_core PUBLIC cxx_std_20)
 target_include_directories(twofacets_core PUBLIC
@@ -40,6 +41,7 @@ add_executable(twofacets cli/main.cpp cli/run_command.cpp cli/maze_command.cpp)
 target_sources(twofacets PRIVATE cli/calibrate_command.cpp)
 target_sources(twofacets PRIVATE cli/sweep_command.cpp cli/merge_command.cpp)
 target_sources(twofacets PRIVATE cli/claims_command.cpp cli/aa_command.cpp cli/curves_command.cpp)
+target_sources(twofacets PRIVATE cli/cross_command.cpp)  # issue 14 item 3
 target_sources(twofacets PRIVATE cli/sensitivity_command.cpp cli/robustness_command.cpp cli/mazes_command.cpp)
 target_sources(twofacets PRIVATE cli/tex_command.cpp cli/verify_command.cpp)
 target_sources(twofacets PRIVATE cli/mechanism_command.cpp)

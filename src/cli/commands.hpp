@@ -28,6 +28,7 @@ struct MazeGenerate {
 };
 MazeGenerate addMazeGenerate(CLI::App* maze);
 // The report's generated LaTeX (tex_command.cpp; issue 5).
+Action addCross(CLI::App& app);  // issue 14: the paper's claims with the textbook's learners
 Action addTex(CLI::App& app);
 // `verify`: the seals of results files and folders (verify_command.cpp).
 Action addVerify(CLI::App& app);

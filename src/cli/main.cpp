@@ -53,6 +53,7 @@ int dispatch(int argc, char** argv) {
   cli::Action sensitivity = cli::addSensitivity(app, args);
   cli::Action robustness = cli::addRobustness(app, args);
   cli::Action mechanism = cli::addMechanism(app, args);
+  cli::Action crossAction = cli::addCross(app);
   cli::Action texAction = cli::addTex(app);
   cli::Action verifyAction = cli::addVerify(app);
   cli::refuseEmptyValues(app);
@@ -80,6 +81,7 @@ int dispatch(int argc, char** argv) {
   if (app.got_subcommand("sensitivity")) return sensitivity();
   if (app.got_subcommand("robustness")) return robustness();
   if (app.got_subcommand("mechanism")) return mechanism();
+  if (app.got_subcommand("cross")) return crossAction();
   if (app.got_subcommand("tex")) return texAction();
   if (app.got_subcommand("verify")) return verifyAction();
   return 2;

@@ -73,6 +73,8 @@ set(repro ${PROJECT_SOURCE_DIR}/reproduce)
 twofacets_script_test(cli_test unit 120 cli/cli_test.sh $<TARGET_FILE:twofacets> ${spec})
 twofacets_script_test(stats_cli_test unit 120 cli/stats_cli_test.sh $<TARGET_FILE:twofacets> ${data}/claims ${spec}
                       $<TARGET_FILE:twofacets_seal_fixtures>)
+# `run` under the time-step budget (issue 14, P5, O9): steps.csv, its seal and manifest record, refusals.
+twofacets_script_test(textbook_cli_test unit 120 cli/textbook_cli_test.sh $<TARGET_FILE:twofacets> ${spec})
 # sweep, merge, shards, resumption; the studies end to end; intermediate files that cannot be
 # silently wrong (spec/algorithms.md O3-O8).
 twofacets_script_test(reproduce_sweep_test reproduce 300 reproduce/sweep_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})

@@ -26,6 +26,7 @@ target_sources(twofacets_core PRIVATE tex/latex.cpp tex/csv_table.cpp tex/claims
   tex/figures.cpp tex/provenance.cpp tex/findings.cpp tex/studies.cpp tex/discussion.cpp)  # the generated report (issue 5)
 target_sources(twofacets_core PRIVATE study/mechanism_probe.cpp study/mechanism_plan.cpp study/mechanism.cpp
   tex/mechanism.cpp)  # the mechanism study (issue 13 item 3)
+target_sources(twofacets_core PRIVATE textbook/plan.cpp textbook/curves.cpp textbook/tex.cpp)  # the textbook's figures (issue 14 item 4)
 target_sources(twofacets_core PRIVATE study/cross.cpp)  # the cross-comparison (issue 14 item 3)
 add_dependencies(twofacets_core twofacets_version_info)
 target_compile_features(twofacets_core PUBLIC cxx_std_20)
@@ -45,6 +46,7 @@ target_sources(twofacets PRIVATE cli/cross_command.cpp)  # issue 14 item 3
 target_sources(twofacets PRIVATE cli/sensitivity_command.cpp cli/robustness_command.cpp cli/mazes_command.cpp)
 target_sources(twofacets PRIVATE cli/tex_command.cpp cli/verify_command.cpp)
 target_sources(twofacets PRIVATE cli/mechanism_command.cpp)
+target_sources(twofacets PRIVATE cli/textbook_command.cpp)  # issue 14 item 4
 target_sources(twofacets PRIVATE cli/common_flags.cpp)  # the flags several commands share
 target_link_libraries(twofacets PRIVATE twofacets::core CLI11::CLI11 twofacets::warnings)
 set_target_properties(twofacets PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

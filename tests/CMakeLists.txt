@@ -80,6 +80,9 @@ twofacets_script_test(textbook_cli_test unit 120 cli/textbook_cli_test.sh $<TARG
 twofacets_script_test(reproduce_sweep_test reproduce 300 reproduce/sweep_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 twofacets_script_test(reproduce_studies_cli_test reproduce 300 reproduce/studies_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 twofacets_script_test(reproduce_mechanism_cli_test reproduce 300 reproduce/mechanism_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
+# The textbook's figures (issue 14 item 4): textbook-plan, textbook-curves, textbook-tex on runs of
+# 5 seeds, the curves recomputed from steps.csv, refusals.
+twofacets_script_test(reproduce_textbook_test reproduce 300 reproduce/textbook_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 twofacets_script_test(reproduce_integrity_test reproduce 300 reproduce/integrity_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 # The report: Makefile.paper at a small seed count into temporary folders with this build's
 # binary, the PDF checked with pdftotext. Needs the report profile of scripts/install-deps.sh.

@@ -27,6 +27,11 @@ struct MazeGenerate {
   Action action;
 };
 MazeGenerate addMazeGenerate(CLI::App* maze);
+// The textbook's figures (textbook_command.cpp; issue 14 item 4): the plan's make rules, the
+// curves, the report's LaTeX.
+Action addTextbookPlan(CLI::App& app);
+Action addTextbookCurves(CLI::App& app);
+Action addTextbookTex(CLI::App& app);
 // The report's generated LaTeX (tex_command.cpp; issue 5).
 Action addCross(CLI::App& app);  // issue 14: the paper's claims with the textbook's learners
 Action addTex(CLI::App& app);

@@ -54,6 +54,9 @@ int dispatch(int argc, char** argv) {
   cli::Action robustness = cli::addRobustness(app, args);
   cli::Action mechanism = cli::addMechanism(app, args);
   cli::Action crossAction = cli::addCross(app);
+  cli::Action textbookPlan = cli::addTextbookPlan(app);
+  cli::Action textbookCurves = cli::addTextbookCurves(app);
+  cli::Action textbookTex = cli::addTextbookTex(app);
   cli::Action texAction = cli::addTex(app);
   cli::Action verifyAction = cli::addVerify(app);
   cli::refuseEmptyValues(app);
@@ -82,6 +85,9 @@ int dispatch(int argc, char** argv) {
   if (app.got_subcommand("robustness")) return robustness();
   if (app.got_subcommand("mechanism")) return mechanism();
   if (app.got_subcommand("cross")) return crossAction();
+  if (app.got_subcommand("textbook-plan")) return textbookPlan();
+  if (app.got_subcommand("textbook-curves")) return textbookCurves();
+  if (app.got_subcommand("textbook-tex")) return textbookTex();
   if (app.got_subcommand("tex")) return texAction();
   if (app.got_subcommand("verify")) return verifyAction();
   return 2;

@@ -6,7 +6,10 @@
 //   env_floor                   a bare environment-step loop with random actions, the floor;
 //   naive/q, naive/rbe          the shared baseline, compiled in (see below);
 //   sweep/<scenario>/<agent>/threads:N   runSeeds over many seeds on N threads (wall time);
-//   figure4/S1/dae+rbe          the whole Figure 4 sweep: S1, dae and rbe, 1000 seeds each.
+//   figure4/S1/dae+rbe          the whole Figure 4 sweep: S1, dae and rbe, 1000 seeds each;
+//   textbook/blocking/<agent>   runSeed of a textbook learner on the blocking maze (3,000 time
+//                               steps a seed; dynaq_n50 is dynaq with 50 planning steps), for
+//                               bench/textbook-speed.sh's ratios (issue 14 item 5).
 // Rates of the single-thread benchmarks are per CPU second, so that a machine shared with
 // other work still gives comparable numbers; compare ratios within one run (docs/performance.md).
 //   build/twofacets_bench --benchmark_filter='preset|naive|env'
@@ -21,6 +24,7 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "config/spec.hpp"
@@ -215,6 +219,21 @@ void registerAll() {
           ->Unit(benchmark::kMillisecond)
           ->MinTime(1.0);
     }
+  // The textbook's learners (issue 14 item 5): environment steps a CPU second, planning
+  // updates not counted as steps (the public Python figures count time steps the same way).
+  const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>> textbook{
+      {"egreedy_q", "egreedy_q", {}},
+      {"dynaq", "dynaq", {}},
+      {"dynaq_n50", "dynaq", {"planning.steps=50"}},
+      {"dynaq_plus", "dynaq_plus", {}},
+      {"action_bonus", "action_bonus", {}}};
+  for (const auto& [name, agent, sets] : textbook)
+    benchmark::RegisterBenchmark(("textbook/blocking/" + name).c_str(),
+                                 [agent = agent, sets = sets](benchmark::State& st) {
+                                   presetBenchmark(st, "blocking", agent, sets);
+                                 })
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(1.0);
   benchmark::RegisterBenchmark("env_floor", envFloor)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("naive/q", [](benchmark::State& st) { naiveLoop(st, false); })
       ->Unit(benchmark::kMillisecond);

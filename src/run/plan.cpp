@@ -87,6 +87,12 @@ PlanFigure readFigure(const toml::value& v, const std::string& file, const std::
   f.section = t.text("section");
   f.scenario = t.text("scenario");
   requireKnown(f.scenario, t.get("scenario"), file, specDir + "/scenarios", "scenario");
+  // P5: a time-step budget writes steps.csv, not the epochs.csv a figure plan's sweep and
+  // curves read; the textbook's plan (reproduce/textbook.toml) runs those scenarios.
+  if (scenarioFromSettings(f.scenario, loadScenarioSettings(specDir, f.scenario, "scenario").settings).timeBudget())
+    throw InputError(where(t.get("scenario"), file) + ": scenario '" + f.scenario +
+                     "' counts time steps (budget.steps > 0, spec/algorithms.md P5) and writes steps.csv; a figure "
+                     "plan draws epochs.csv (run it with `twofacets run`, as reproduce/textbook.toml does)");
   for (const auto& [name, at] : t.texts("agents", false)) {
     requireKnown(name, *at, file, specDir + "/agents", "agent preset");
     if (std::find(f.agents.begin(), f.agents.end(), name) != f.agents.end())

@@ -73,6 +73,14 @@ class PlanErrors : public ::testing::Test {
 
 TEST_F(PlanErrors, AGoodPlanLoads) { EXPECT_EQ(errorFor(plan(kTop, kFigure)), ""); }
 
+// P5: a scenario under the time-step budget writes steps.csv, which no figure plan can draw.
+TEST_F(PlanErrors, RefusesATimeStepBudgetScenario) {
+  std::string text = plan(kTop, kFigure);
+  text.replace(text.find("scenario = \"S1\""), 15, "scenario = \"blocking\"");
+  const std::string msg = errorFor(text);
+  EXPECT_TRUE(std::regex_match(msg, std::regex(".*plan\\.toml:8:12: scenario 'blocking' counts time steps .*"))) << msg;
+}
+
 TEST_F(PlanErrors, NameFileLineAndColumn) {
   const std::regex at(".*plan\\.toml:[0-9]+:[0-9]+: .*");
   const std::string cases[] = {

@@ -15,12 +15,14 @@ namespace twofacets::study {
 
 namespace {
 
-std::vector<std::string> presetList(const TomlTable& t, const std::string& key, const std::string& specDir) {
+// Names of spec files under specDir/folder ("agents": presets, "scenarios").
+std::vector<std::string> specNames(const TomlTable& t, const std::string& key, const std::string& specDir,
+                                   const std::string& folder, const char* what) {
   std::vector<std::string> out;
   for (const auto& [name, at] : t.texts(key, false)) {
     if (std::find(out.begin(), out.end(), name) != out.end()) t.fail(*at, "'" + name + "' is named twice");
-    if (!std::filesystem::is_regular_file(specDir + "/agents/" + name + ".toml") || name == "base")
-      t.fail(*at, "unknown agent preset '" + name + "' (not in " + specDir + "/agents)");
+    if (!std::filesystem::is_regular_file(specDir + "/" + folder + "/" + name + ".toml") || name == "base")
+      t.fail(*at, std::string("unknown ") + what + " '" + name + "' (not in " + specDir + "/" + folder + ")");
     out.push_back(name);
   }
   return out;
@@ -41,12 +43,13 @@ const char* verdictMark(const std::string& v) {
 CrossPlan loadCrossPlan(const std::string& path, const std::string& specDir) {
   const toml::value root = parseTomlFile(path, "--plan " + path + ": cannot open file");
   const TomlTable t{root, path, "the cross-comparison plan"};
-  t.allowOnly({"learners", "stand_for"});
+  t.allowOnly({"scenarios", "learners", "stand_for"});
   CrossPlan p;
   p.file = path;
   p.sha256 = sha256File(path, kSpecFileLimit);
-  p.learners = presetList(t, "learners", specDir);
-  p.standFor = presetList(t, "stand_for", specDir);
+  p.scenarios = specNames(t, "scenarios", specDir, "scenarios", "scenario");
+  p.learners = specNames(t, "learners", specDir, "agents", "agent preset");
+  p.standFor = specNames(t, "stand_for", specDir, "agents", "agent preset");
   for (const auto& l : p.learners)
     if (std::find(p.standFor.begin(), p.standFor.end(), l) != p.standFor.end())
       t.fail(t.get("learners"), "'" + l + "' is both a learner and an agent it stands in for");
@@ -59,7 +62,7 @@ claims::ClaimsFile crossClaims(const claims::ClaimsFile& paper, const CrossPlan&
   out.sha256 = paper.sha256;
   out.family = paper.family;
   for (const auto& c : paper.claims) {
-    if (c.scenario != "S1" && c.scenario != "S2") continue;
+    if (std::find(plan.scenarios.begin(), plan.scenarios.end(), c.scenario) == plan.scenarios.end()) continue;
     for (std::size_t slot = 0; slot < c.agents.size(); ++slot) {
       const std::string& from = c.agents[slot];
       if (std::find(plan.standFor.begin(), plan.standFor.end(), from) == plan.standFor.end()) continue;
@@ -74,7 +77,7 @@ claims::ClaimsFile crossClaims(const claims::ClaimsFile& paper, const CrossPlan&
     }
   }
   if (out.claims.empty())
-    throw InputError(plan.file + ": no claim of " + paper.path + " on S1 or S2 names an agent of stand_for");
+    throw InputError(plan.file + ": no claim of " + paper.path + " on a scenario of the plan names an agent of stand_for");
   return out;
 }
 

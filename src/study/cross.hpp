@@ -11,14 +11,15 @@ namespace twofacets::study {
 
 struct CrossPlan {
   std::string file, sha256;
-  std::vector<std::string> learners;  // presets of spec/agents
+  std::vector<std::string> scenarios;  // the scenarios whose claims are substituted
+  std::vector<std::string> learners;   // presets of spec/agents
   std::vector<std::string> standFor;  // the paper's agents a learner replaces
 };
 
 // Unknown keys, presets not in specDir/agents, an empty or repeated list: InputError at file:line:col.
 CrossPlan loadCrossPlan(const std::string& path, const std::string& specDir);
 
-// One substituted claim per (claim on S1/S2 naming a standFor agent, named agent, learner), in
+// One substituted claim per (claim on a plan scenario naming a standFor agent, named agent, learner), in
 // the claims file's order; id "C7:dae=dynaq_plus", the statement prefixed with the swap.
 // An empty result (no claim names a standFor agent) is an InputError naming the plan.
 claims::ClaimsFile crossClaims(const claims::ClaimsFile& paper, const CrossPlan& plan);

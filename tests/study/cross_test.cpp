@@ -23,7 +23,7 @@ std::string writePlan(const test::TempDir& dir, const std::string& text) {
 TEST(Cross, SubstitutesEveryNamedPaperAgentOnceForEachLearner) {
   test::TempDir dir;
   const auto plan = study::loadCrossPlan(
-      writePlan(dir, "learners = [\"dynaq\", \"dynaq_plus\"]\nstand_for = [\"rbe\", \"dae\"]\n"), test::specDir());
+      writePlan(dir, "scenarios = [\"S1\", \"S2\"]\nlearners = [\"dynaq\", \"dynaq_plus\"]\nstand_for = [\"rbe\", \"dae\"]\n"), test::specDir());
   const auto paper = claims::readClaimsFile(test::specPath("claims.toml"));
   const auto cross = study::crossClaims(paper, plan);
   // Expected count from the paper's claims themselves: each slot naming rbe or dae on S1/S2, twice.
@@ -66,17 +66,19 @@ TEST(Cross, PlanRefusesUnknownPresetsRepeatsAndOverlaps) {
     const std::string path = writePlan(dir, text);
     return test::inputErrorOf([&] { study::loadCrossPlan(path, test::specDir()); });
   };
-  EXPECT_THAT(err("learners = [\"nope\"]\nstand_for = [\"rbe\"]\n"), ::testing::HasSubstr("cross.toml:1:"));
-  EXPECT_THAT(err("learners = [\"nope\"]\nstand_for = [\"rbe\"]\n"), ::testing::HasSubstr("unknown agent preset 'nope'"));
-  EXPECT_THAT(err("learners = [\"dynaq\", \"dynaq\"]\nstand_for = [\"rbe\"]\n"), ::testing::HasSubstr("named twice"));
-  EXPECT_THAT(err("learners = [\"rbe\"]\nstand_for = [\"rbe\"]\n"), ::testing::HasSubstr("both a learner"));
-  EXPECT_THAT(err("learners = [\"dynaq\"]\nstand_for = [\"rbe\"]\nextra = 1\n"), ::testing::HasSubstr("extra"));
-  EXPECT_THAT(err("learners = [\"dynaq\"]\n"), ::testing::HasSubstr("stand_for"));
+  EXPECT_THAT(err("scenarios = [\"S1\", \"S2\"]\nlearners = [\"nope\"]\nstand_for = [\"rbe\"]\n"), ::testing::HasSubstr("cross.toml:2:"));
+  EXPECT_THAT(err("scenarios = [\"S7\"]\nlearners = [\"dynaq\"]\nstand_for = [\"rbe\"]\n"), ::testing::HasSubstr("unknown scenario 'S7'"));
+  EXPECT_THAT(err("scenarios = [\"S1\", \"S2\"]\nlearners = [\"nope\"]\nstand_for = [\"rbe\"]\n"), ::testing::HasSubstr("unknown agent preset 'nope'"));
+  EXPECT_THAT(err("scenarios = [\"S1\", \"S2\"]\nlearners = [\"dynaq\", \"dynaq\"]\nstand_for = [\"rbe\"]\n"), ::testing::HasSubstr("named twice"));
+  EXPECT_THAT(err("scenarios = [\"S1\", \"S2\"]\nlearners = [\"rbe\"]\nstand_for = [\"rbe\"]\n"), ::testing::HasSubstr("both a learner"));
+  EXPECT_THAT(err("scenarios = [\"S1\", \"S2\"]\nlearners = [\"dynaq\"]\nstand_for = [\"rbe\"]\nextra = 1\n"), ::testing::HasSubstr("extra"));
+  EXPECT_THAT(err("scenarios = [\"S1\", \"S2\"]\nlearners = [\"dynaq\"]\n"), ::testing::HasSubstr("stand_for"));
+  EXPECT_THAT(err("learners = [\"dynaq\"]\nstand_for = [\"rbe\"]\n"), ::testing::HasSubstr("scenarios"));
 }
 
 TEST(Cross, NoClaimToSubstituteIsAnError) {
   test::TempDir dir;
-  const auto plan = study::loadCrossPlan(writePlan(dir, "learners = [\"dynaq\"]\nstand_for = [\"q_tmin2\"]\n"),
+  const auto plan = study::loadCrossPlan(writePlan(dir, "scenarios = [\"S1\", \"S2\"]\nlearners = [\"dynaq\"]\nstand_for = [\"q_tmin2\"]\n"),
                                          test::specDir());
   auto paper = claims::readClaimsFile(test::specPath("claims.toml"));
   for (auto& c : paper.claims) c.scenario = "elsewhere";

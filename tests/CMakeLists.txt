@@ -42,7 +42,7 @@ target_link_libraries(stats_oracle_test PRIVATE twofacets::armadillo)
 # src/claims on the synthetic results of data/claims (sealed at test time: fixture_results.hpp).
 twofacets_add_test(claims_test unit
   claims/claims_file_test.cpp claims/epochs_table_test.cpp claims/per_seed_test.cpp claims/verdict_test.cpp
-  claims/power_aa_test.cpp claims/curves_test.cpp)
+  claims/power_aa_test.cpp claims/curves_test.cpp claims/steps_table_test.cpp)
 target_link_libraries(claims_test PRIVATE nlohmann_json::nlohmann_json)
 
 # The reproduction (ctest -L reproduce): the chunk partition, shards and checks, the plan

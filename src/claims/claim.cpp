@@ -7,6 +7,7 @@ const char* metricName(Metric m) {
     case Metric::steps: return "steps";
     case Metric::estimationError: return "estimation_error";
     case Metric::capped: return "capped";
+    case Metric::goals: return "goals";
   }
   return "?";
 }
@@ -15,6 +16,7 @@ const char* summaryName(Summary s) {
     case Summary::mean: return "mean";
     case Summary::change: return "change";
     case Summary::adaptationEpoch: return "adaptation_epoch";
+    case Summary::total: return "total";
   }
   return "?";
 }

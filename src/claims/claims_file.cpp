@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include <toml.hpp>
 
 #include "core/error.hpp"
+#include "config/params.hpp"
+#include "config/spec.hpp"
 #include "config/toml_file.hpp"
 #include "run/format.hpp"
 #include "run/output.hpp"
@@ -122,7 +125,7 @@ Claim readClaim(const toml::value& v, const std::string& file, std::size_t index
   std::string context = "claim " + std::to_string(index + 1) + ": ";
   if (v.contains("id") && v.at("id").is_string()) context = "claim " + v.at("id").as_string().str + ": ";
   const Table t(v, file, context,
-                {"id", "figure", "section", "quote", "statement", "scenario", "metric", "summary",
+                {"id", "family", "figure", "section", "quote", "statement", "scenario", "metric", "summary",
                  "windows", "kind", "agents", "direction", "threshold", "min_effect", "paper_effect", "test",
                  "test_reason", "optimal_steps", "tolerance", "run_length"});
   Claim c;
@@ -135,12 +138,27 @@ Claim readClaim(const toml::value& v, const std::string& file, std::size_t index
   c.testReason = t.optionalText("test_reason");
   c.statement = t.text("statement");
   if (c.statement.empty()) t.fail(t.at("statement"), "statement must not be empty");
-  c.scenario = t.choice("scenario", {"S1", "S2"});
+  if (t.has("family")) c.family = t.choice("family", {kPaperFamily, kTextbookFamily});
+  // A scenario of the spec by name; checkClaimScenarios resolves it (its budget decides
+  // between epochs.csv and steps.csv).
+  c.scenario = t.text("scenario");
+  if (!validId(c.scenario)) t.fail(t.at("scenario"), "scenario must be a scenario name (letters, digits, '_', '-' or '.')");
 
-  const std::string metric = t.choice("metric", {"steps", "estimation_error", "capped"});
-  c.metric = metric == "steps" ? Metric::steps : metric == "capped" ? Metric::capped : Metric::estimationError;
-  const std::string summary = t.choice("summary", {"mean", "change", "adaptation_epoch"});
-  c.summary = summary == "mean" ? Summary::mean : summary == "change" ? Summary::change : Summary::adaptationEpoch;
+  const std::string metric = t.choice("metric", {"steps", "estimation_error", "capped", "goals"});
+  c.metric = metric == "steps"    ? Metric::steps
+             : metric == "capped" ? Metric::capped
+             : metric == "goals"  ? Metric::goals
+                                  : Metric::estimationError;
+  const std::string summary = t.choice("summary", {"mean", "change", "adaptation_epoch", "total"});
+  c.summary = summary == "mean"     ? Summary::mean
+              : summary == "change" ? Summary::change
+              : summary == "total"  ? Summary::total
+                                    : Summary::adaptationEpoch;
+  // total sums a count over time steps; the epoch metrics are averaged over epochs.
+  if (c.summary == Summary::total && c.metric != Metric::goals)
+    t.fail(t.at("summary"), "summary 'total' needs metric 'goals'");
+  if (c.summary == Summary::adaptationEpoch && c.metric == Metric::goals)
+    t.fail(t.at("summary"), "summary 'adaptation_epoch' needs metric 'steps'");
 
   const auto& windows = t.at("windows");
   if (!windows.is_array()) t.fail(windows, "windows must be an array of [first, last] pairs");
@@ -228,6 +246,55 @@ ClaimsFile readClaimsFile(const std::string& path) {
     f.claims.push_back(std::move(c));
   }
   return f;
+}
+
+ClaimsFile onlyFamilies(const ClaimsFile& file, const std::vector<std::string>& families, const std::string& flag) {
+  ClaimsFile out = file;
+  out.claims.clear();
+  out.selectedFamilies.clear();
+  for (const auto& name : families) {
+    if (std::find(out.selectedFamilies.begin(), out.selectedFamilies.end(), name) != out.selectedFamilies.end()) continue;
+    const bool known = std::any_of(file.claims.begin(), file.claims.end(), [&](const Claim& c) { return c.family == name; });
+    if (!known) throw InputError(flag + " " + name + ": no claim of " + file.path + " is in family '" + name + "'");
+    out.selectedFamilies.push_back(name);
+  }
+  std::sort(out.selectedFamilies.begin(), out.selectedFamilies.end());  // the inputs do not depend on the flags' order
+  for (const auto& c : file.claims)
+    if (std::find(out.selectedFamilies.begin(), out.selectedFamilies.end(), c.family) != out.selectedFamilies.end())
+      out.claims.push_back(c);
+  return out;
+}
+
+ClaimsFile paperFamily(const ClaimsFile& file) { return onlyFamilies(file, {kPaperFamily}, file.path + ": family"); }
+
+void checkClaimScenarios(const ClaimsFile& file, const std::string& specDir) {
+  std::map<std::string, ScenarioParams> resolved;
+  for (const auto& c : file.claims) {
+    const std::string context = c.where + ": claim " + c.id + ": scenario";
+    auto it = resolved.find(c.scenario);
+    if (it == resolved.end()) {
+      const Layered layer = loadScenarioSettings(specDir, c.scenario, context);
+      it = resolved.emplace(c.scenario, scenarioFromSettings(layer.name, layer.settings)).first;
+    }
+    const ScenarioParams& p = it->second;
+    long long last = 0;
+    for (const auto& w : c.windows) last = std::max<long long>(last, w.last);
+    if (p.timeBudget()) {
+      if (!onTimeSteps(c))
+        throw InputError(context + " " + c.scenario + " runs a time-step budget (budget.steps = " +
+                         std::to_string(p.budgetSteps) + ", its results are steps.csv): the metric must be 'goals'");
+      if (last > p.budgetSteps)
+        throw InputError(context + " " + c.scenario + ": a window ends at time step " + std::to_string(last) +
+                         ", after the budget of " + std::to_string(p.budgetSteps));
+    } else {
+      if (onTimeSteps(c))
+        throw InputError(context + " " + c.scenario + " runs epochs (budget.steps = 0, its results are epochs.csv): "
+                         "metric 'goals' needs a scenario under a time-step budget");
+      if (last > p.epochs)
+        throw InputError(context + " " + c.scenario + ": a window ends at epoch " + std::to_string(last) + ", after its " +
+                         std::to_string(p.epochs) + " epochs");
+    }
+  }
 }
 
 }  // namespace twofacets::claims

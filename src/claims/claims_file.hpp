@@ -3,11 +3,25 @@
 // out of range, inconsistent combination) is a one-line twofacets::InputError that starts with
 // "file:line:col".
 #include <string>
+#include <vector>
 
 #include "claims/claim.hpp"
 
 namespace twofacets::claims {
 
 ClaimsFile readClaimsFile(const std::string& path);
+
+// The claims of the named families only (in the file's order), the names recorded in
+// selectedFamilies. A name that is no family of the file is an InputError naming `flag`.
+ClaimsFile onlyFamilies(const ClaimsFile& file, const std::vector<std::string>& families, const std::string& flag);
+// The paper's own claims (family "paper"): what the A-vs-A check, the studies and the
+// Discussion work on.
+ClaimsFile paperFamily(const ClaimsFile& file);
+
+// Each claim's scenario resolved in the spec folder (config/spec.hpp): it must exist, a claim
+// on a scenario under the time-step budget (budget.steps > 0, P5: it writes steps.csv) must
+// use metric 'goals' and windows within the budget, and a claim on an epoch scenario an epoch
+// metric and windows within its epochs. InputError at the claim's file:line:col otherwise.
+void checkClaimScenarios(const ClaimsFile& file, const std::string& specDir);
 
 }  // namespace twofacets::claims

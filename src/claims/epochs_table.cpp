@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <stdexcept>
 #include <string_view>
 
 #include "core/files.hpp"
@@ -48,7 +49,9 @@ double EpochTable::value(Metric metric, std::size_t seedIndex, int epoch) const 
     case Metric::steps: return static_cast<double>(steps[i]);
     case Metric::estimationError: return estimationError[i];
     case Metric::capped: return reachedGoal[i] == 0 ? 1.0 : 0.0;
+    case Metric::goals: break;  // a time-step metric: steps.csv, never an epochs.csv
   }
+  throw std::logic_error("EpochTable::value: metric " + std::string(metricName(metric)) + " is not an epoch metric");
   return 0.0;
 }
 

@@ -21,22 +21,42 @@ const EpochTable& TableCache::get(const std::string& scenario, const std::string
   return it->second;
 }
 
+const StepTable& TableCache::getSteps(const std::string& scenario, const std::string& agent) {
+  const std::string path = stepsPath(dir_, scenario, agent);
+  auto it = stepTables_.find(path);
+  if (it == stepTables_.end()) it = stepTables_.emplace(path, readStepTable(path, scenario, agent)).first;
+  return it->second;
+}
+
 void TableCache::preload(const std::vector<Claim>& claims, int threads) {
-  std::vector<std::pair<std::string, std::string>> wanted;  // in order of first use
+  struct Wanted {
+    std::string scenario, agent;
+    bool steps;
+    bool operator==(const Wanted&) const = default;
+  };
+  std::vector<Wanted> wanted;  // in order of first use
   for (const auto& c : claims)
     for (const auto& a : c.agents) {
-      const std::pair<std::string, std::string> key{c.scenario, a};
-      if (!tables_.count(epochsPath(dir_, c.scenario, a)) &&
-          std::find(wanted.begin(), wanted.end(), key) == wanted.end())
-        wanted.push_back(key);
+      const Wanted key{c.scenario, a, onTimeSteps(c)};
+      const bool read = key.steps ? stepTables_.count(stepsPath(dir_, c.scenario, a)) != 0
+                                  : tables_.count(epochsPath(dir_, c.scenario, a)) != 0;
+      if (!read && std::find(wanted.begin(), wanted.end(), key) == wanted.end()) wanted.push_back(key);
     }
   std::vector<EpochTable> read(wanted.size());
+  std::vector<StepTable> readSteps(wanted.size());
   forEachIndex(wanted.size(), threads, [&](std::size_t i) {
-    read[i] = readEpochTable(epochsPath(dir_, wanted[i].first, wanted[i].second), wanted[i].first, wanted[i].second);
+    const Wanted& w = wanted[i];
+    if (w.steps) readSteps[i] = readStepTable(stepsPath(dir_, w.scenario, w.agent), w.scenario, w.agent);
+    else read[i] = readEpochTable(epochsPath(dir_, w.scenario, w.agent), w.scenario, w.agent);
   });
-  for (auto& t : read) {
-    const std::string path = t.path;
-    tables_.emplace(path, std::move(t));
+  for (std::size_t i = 0; i < wanted.size(); ++i) {
+    if (wanted[i].steps) {
+      const std::string path = readSteps[i].path;
+      stepTables_.emplace(path, std::move(readSteps[i]));
+    } else {
+      const std::string path = read[i].path;
+      tables_.emplace(path, std::move(read[i]));
+    }
   }
 }
 
@@ -48,6 +68,7 @@ void TableCache::put(EpochTable table) {
 std::map<std::string, std::string> TableCache::hashes() const {
   std::map<std::string, std::string> out;
   for (const auto& [path, table] : tables_) out[path] = table.sha256;
+  for (const auto& [path, table] : stepTables_) out[path] = table.sha256;
   return out;
 }
 
@@ -68,15 +89,22 @@ std::string seedSetDifference(const GroupSummary& a, const GroupSummary& b) {
 std::vector<GroupSummary> claimGroups(const Claim& claim, TableCache& cache) {
   std::vector<GroupSummary> groups;
   for (const auto& agent : claim.agents) {
-    const EpochTable& t = cache.get(claim.scenario, agent);
     GroupSummary g;
     g.agent = agent;
-    g.file = t.path;
-    g.seeds = t.seeds;
-    g.values = perSeedSummaries(t, claim);
+    if (onTimeSteps(claim)) {
+      const StepTable& t = cache.getSteps(claim.scenario, agent);
+      g.file = t.path;
+      g.seeds = t.seeds;
+      g.values = perSeedSummaries(t, claim);
+    } else {
+      const EpochTable& t = cache.get(claim.scenario, agent);
+      g.file = t.path;
+      g.seeds = t.seeds;
+      g.values = perSeedSummaries(t, claim);
+    }
     const std::size_t minimum = claim.test == Test::wilcoxon || claim.test == Test::mannWhitney ? 1 : 2;
     if (g.values.size() < minimum)
-      throw InputError(t.path + ": claim " + claim.id + " needs at least " + std::to_string(minimum) + " seeds");
+      throw InputError(g.file + ": claim " + claim.id + " needs at least " + std::to_string(minimum) + " seeds");
     g.mean = stats::mean(g.values);
     g.median = stats::median(g.values);
     g.iqm = stats::interquartileMean(g.values);
@@ -147,13 +175,24 @@ Evaluation evaluateClaims(const ClaimsFile& file, TableCache& cache, const Evalu
     ev.results[i] = evaluateClaim(file.claims[i], std::move(groups[i]), file.family, options);
   });
 
-  std::vector<double> p;
-  for (const auto& r : ev.results) p.push_back(r.test.p);
-  const auto adjusted = stats::holmAdjust(p);
-  for (std::size_t i = 0; i < ev.results.size(); ++i) {
-    auto& r = ev.results[i];
-    r.pAdjusted = adjusted[i];
-    r.verdict = decideVerdict(r.pAdjusted, file.family.alpha, r.ci, r.claim.minEffect, r.claim.direction);
+  // Holm within each family, in the file's order of its claims.
+  std::vector<std::string> families;
+  for (const auto& r : ev.results)
+    if (std::find(families.begin(), families.end(), r.claim.family) == families.end()) families.push_back(r.claim.family);
+  for (const auto& family : families) {
+    std::vector<std::size_t> members;
+    std::vector<double> p;
+    for (std::size_t i = 0; i < ev.results.size(); ++i)
+      if (ev.results[i].claim.family == family) {
+        members.push_back(i);
+        p.push_back(ev.results[i].test.p);
+      }
+    const auto adjusted = stats::holmAdjust(p);
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      auto& r = ev.results[members[k]];
+      r.pAdjusted = adjusted[k];
+      r.verdict = decideVerdict(r.pAdjusted, file.family.alpha, r.ci, r.claim.minEffect, r.claim.direction);
+    }
   }
   return ev;
 }

@@ -10,26 +10,30 @@
 #include "claims/claim.hpp"
 #include "claims/significance.hpp"
 #include "claims/epochs_table.hpp"
+#include "claims/steps_table.hpp"
 #include "claims/power.hpp"
 #include "claims/verdict.hpp"
 #include "stats/bootstrap.hpp"
 
 namespace twofacets::claims {
 
-// The results files a family reads, each read once: path -> table.
+// The results files a family reads, each read once: path -> table. A claim on time steps
+// (onTimeSteps) reads <scenario>/<agent>/steps.csv, any other <scenario>/<agent>/epochs.csv.
 class TableCache {
  public:
   explicit TableCache(std::string resultsDir) : dir_(std::move(resultsDir)) {}
   const EpochTable& get(const std::string& scenario, const std::string& agent);
+  const StepTable& getSteps(const std::string& scenario, const std::string& agent);
   // Reads every claim's files not read yet, `threads` at a time (errors: the first claim's).
   void preload(const std::vector<Claim>& claims, int threads);
-  std::map<std::string, std::string> hashes() const;  // path -> sha256, of every file read
+  std::map<std::string, std::string> hashes() const;  // path -> sha256, of every file read (both kinds)
   // A table computed in memory (src/study), served as if read from dir/<scenario>/<agent>.
   void put(EpochTable table);
   const std::string& dir() const { return dir_; }
  private:
   std::string dir_;
   std::map<std::string, EpochTable> tables_;
+  std::map<std::string, StepTable> stepTables_;
 };
 
 struct GroupSummary {
@@ -76,9 +80,11 @@ struct Evaluation {
   std::string resultsDir;
   EvaluateOptions options;
   std::vector<ClaimResult> results;     // in the file's order
-  std::map<std::string, std::string> inputHashes;  // epochs.csv path -> sha256
+  std::map<std::string, std::string> inputHashes;  // epochs.csv / steps.csv path -> sha256
 };
 
+// Holm's adjustment runs within each family of claims (Claim::family), so that a claim of one
+// family never changes another family's adjusted p-values or verdicts.
 // Streams (src/core/rng.hpp makeStream): the bootstrap of claim X uses
 // makeStream(root, "claims", X, 0), its power simulation makeStream(root, "claims", X, 1).
 Evaluation evaluateClaims(const ClaimsFile& file, const std::string& resultsDir, const EvaluateOptions& options);

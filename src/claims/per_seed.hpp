@@ -5,6 +5,7 @@
 
 #include "claims/claim.hpp"
 #include "claims/epochs_table.hpp"
+#include "claims/steps_table.hpp"
 
 namespace twofacets::claims {
 
@@ -16,6 +17,14 @@ namespace twofacets::claims {
 //                     window end + 1 if there is none (the seed never adapted).
 // A window beyond the table's epochs is an InputError naming the claim and the file.
 std::vector<double> perSeedSummaries(const EpochTable& table, const Claim& claim);
+
+// The same for a claim on time steps (metric goals, steps.csv), windows in time steps:
+//   total:  the goals reached in the window (cumulative at its last step minus cumulative
+//           before its first);
+//   mean:   that count over the window's length (goals per time step);
+//   change: mean over window 2 minus mean over window 1.
+// A window beyond the budget, or a claim on epochs, is an InputError naming the claim and file.
+std::vector<double> perSeedSummaries(const StepTable& table, const Claim& claim);
 
 double windowMean(const EpochTable& table, Metric metric, std::size_t seedIndex, EpochWindow w);
 double adaptationEpoch(const EpochTable& table, std::size_t seedIndex, EpochWindow w, double limit, int runLength);

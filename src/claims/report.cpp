@@ -33,20 +33,21 @@ const char* statisticName(Test t) {
   return "?";
 }
 
-std::string windowText(const EpochWindow& w) {
-  return "epochs " + std::to_string(w.first) + "-" + std::to_string(w.last);
+std::string windowText(const Claim& c, const EpochWindow& w) {
+  return std::string(onTimeSteps(c) ? "time steps " : "epochs ") + std::to_string(w.first) + "-" + std::to_string(w.last);
 }
 
 // What one seed's number is, e.g. "mean of steps over epochs 81-200".
 std::string perSeedText(const Claim& c) {
   const std::string m = metricName(c.metric);
   switch (c.summary) {
-    case Summary::mean: return "mean of " + m + " over " + windowText(c.windows[0]);
+    case Summary::mean: return "mean of " + m + " over " + windowText(c, c.windows[0]);
     case Summary::change:
-      return "mean of " + m + " over " + windowText(c.windows[1]) + " minus mean over " + windowText(c.windows[0]);
+      return "mean of " + m + " over " + windowText(c, c.windows[1]) + " minus mean over " + windowText(c, c.windows[0]);
+    case Summary::total: return "total of " + m + " over " + windowText(c, c.windows[0]);
     case Summary::adaptationEpoch:
       return "first epoch of " + std::to_string(c.runLength) + " consecutive epochs with steps <= " +
-             number(c.tolerance * c.optimalSteps) + " in " + windowText(c.windows[0]) + " (never: " +
+             number(c.tolerance * c.optimalSteps) + " in " + windowText(c, c.windows[0]) + " (never: " +
              std::to_string(c.windows[0].last + 1) + ")";
   }
   return "?";
@@ -102,17 +103,21 @@ std::string claimsCsv(const Evaluation& ev) {
     out += number(r.effect) + "," + number(r.ci.low) + "," + number(r.ci.high) + ",";
     out += std::to_string(r.groups[0].values.size()) + "," + number(r.power.atAlternative.power) + ",";
     out += number(r.power.alternative) + "," + number(r.power.mde) + "," + number(r.paperEffect) + ",";
-    out += std::string(informativeText(r)) + "\n";
+    out += std::string(informativeText(r)) + "," + r.claim.family + "\n";
   }
   return sealCsv(std::move(out), evaluationInputs(ev));
 }
 
 std::string evaluationInputs(const Evaluation& ev) {
   InputsHash h;
-  h.add("format", "twofacets claims v2").add("claims_sha256", ev.file.sha256);
+  h.add("format", "twofacets claims v3").add("claims_sha256", ev.file.sha256);
+  for (const auto& family : ev.file.selectedFamilies) h.add("family", family);
   h.add("root_seed", std::to_string(ev.options.rootSeed)).add("power_replicates", std::to_string(ev.options.powerReplicates));
   h.add("mde", ev.options.mde ? "computed" : "not computed");
-  for (const auto& [path, sha] : ev.inputHashes) h.add("epochs_sha256", sha);
+  for (const auto& [path, sha] : ev.inputHashes) {
+    const bool steps = path.size() >= 9 && path.compare(path.size() - 9, 9, "steps.csv") == 0;
+    h.add(steps ? "steps_sha256" : "epochs_sha256", sha);
+  }
   return h.hex();
 }
 
@@ -128,9 +133,10 @@ std::string claimsJson(const Evaluation& ev) {
   j["input_files_sha256"] = ev.inputHashes;
   j["root_seed"] = ev.options.rootSeed;
   j["family"] = {{"alpha", fam.alpha},
-                 {"adjustment", "Holm step-down over all claims of the file"},
+                 {"adjustment", "Holm step-down within each family of claims (the claim's family)"},
                  {"bootstrap", fam.bootstrap},
                  {"confidence", fam.confidence}};
+  if (!ev.file.selectedFamilies.empty()) j["families_evaluated"] = ev.file.selectedFamilies;
   j["power_replicates"] = ev.options.powerReplicates;
   j["verdict_rule"] =
       "reproduced: Holm-adjusted p <= alpha and the effect's interval entirely beyond min_effect in the "
@@ -140,6 +146,7 @@ std::string claimsJson(const Evaluation& ev) {
     const Claim& c = r.claim;
     ordered_json x;
     x["id"] = c.id;
+    x["family"] = c.family;
     x["figure"] = c.figure;
     x["section"] = c.section;
     x["quote"] = c.quote;

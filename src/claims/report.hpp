@@ -13,15 +13,16 @@ namespace twofacets::claims {
 
 inline constexpr const char* kClaimsHeader =
     "claim,statement,verdict,statistic,p_value,p_adjusted,effect,ci_low,ci_high,n_seeds,power,alternative,mde,"
-    "paper_effect,informative";
-// power: at the stated alternative; alternative, mde and paper_effect are true effects on the
+    "paper_effect,informative,family";
+// family: the claim's family (Holm runs within it). power: at the stated alternative; alternative, mde and paper_effect are true effects on the
 // effect's scale (signed, from 0); informative: yes / no (MDE below the paper's effect) for a
 // claim not reproduced or inconclusive, n/a for a reproduced one (spec/claims.md).
 // Both sealed (core/seal.hpp, core/json_seal.hpp) with evaluationInputs: the files as written.
 std::string claimsCsv(const Evaluation& ev);
 std::string claimsJson(const Evaluation& ev);
-// The hash of what the verdicts rest on: the claims file, the root seed, the power replicates and
-// the SHA-256 of every epochs.csv read (by content, not by path).
+// The hash of what the verdicts rest on: the claims file (and the families kept, if not all),
+// the root seed, the power replicates and the SHA-256 of every epochs.csv and steps.csv read
+// (by content, not by path).
 std::string evaluationInputs(const Evaluation& ev);
 
 struct AaRow {

@@ -1,5 +1,6 @@
 // twofacets aa: calibration of every claim's test by A-vs-A comparisons (see claims/aa.hpp).
 #include "claims/aa.hpp"
+#include "claims/claims_file.hpp"
 #include "claims/evaluate.hpp"
 #include "claims/parallel.hpp"
 #include "claims/report.hpp"
@@ -27,7 +28,8 @@ Action addAa(CLI::App& app) {
   return [o]() -> int {
     const ResultsInputs in = resolveResultsFlags(*o, o->repeats, "--repeats", true);
     const int threads = in.threads;
-    const auto& file = in.claims;
+    // The paper's claims only: the A-vs-A check calibrates the tests of the paper's family.
+    const auto file = claims::paperFamily(in.claims);
     const std::uint64_t root = in.rootSeed;
     claims::TableCache cache(o->results);
     cache.preload(file.claims, threads);

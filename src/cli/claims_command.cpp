@@ -1,4 +1,5 @@
 // twofacets claims: the verdict on every claim of spec/claims.toml from a results folder.
+#include "claims/claims_file.hpp"
 #include "claims/evaluate.hpp"
 #include "claims/report.hpp"
 #include "cli/commands.hpp"
@@ -12,6 +13,7 @@ namespace {
 struct ClaimsOptions : ResultsFlags {
   std::size_t powerReplicates = 2000;
   bool noMde = false;
+  std::vector<std::string> families;
 };
 }  // namespace
 
@@ -23,8 +25,13 @@ Action addClaims(CLI::App& app) {
   addPowerReplicatesFlag(cmd, o->powerReplicates);
   cmd->add_flag("--no-mde", o->noMde,
                 "Skip the minimal-detectable-effect search (mde nan, informative 'not computed'), as the studies do");
+  cmd->add_option("--family", o->families,
+                  "Evaluate only this family of claims (paper, textbook; repeatable); default: every claim of the file");
   return [o]() -> int {
-    const ResultsInputs in = resolveResultsFlags(*o, o->powerReplicates, "--power-replicates", true);
+    ResultsInputs in = resolveResultsFlags(*o, o->powerReplicates, "--power-replicates", true);
+    if (!o->families.empty()) in.claims = claims::onlyFamilies(in.claims, o->families, "--family");
+    // A claim's scenario decides which file it reads (steps.csv under a time-step budget).
+    claims::checkClaimScenarios(in.claims, in.spec);
     claims::EvaluateOptions options;
     options.rootSeed = in.rootSeed;
     options.powerReplicates = o->powerReplicates;

@@ -106,14 +106,21 @@ Action addTex(CLI::App& app) {
       files = tex::figureFiles(plan, tex::readLegends(o->legends), o->legends, spec);
     } else if (claimsCmd->parsed()) {
       const std::string claimsFile = claimsPath(o->claims, spec);
-      const auto claims = claims::readClaimsFile(claimsFile);
-      const auto verdicts = tex::readCsvTable(o->verdicts);
+      // The paper's tables from the paper's family; the textbook's family in a table of its own.
+      const auto all = claims::readClaimsFile(claimsFile);
+      const auto claims = claims::paperFamily(all);
+      const auto allVerdicts = tex::readCsvTable(o->verdicts);
+      const auto verdicts = tex::familyRows(allVerdicts, claims::kPaperFamily);
       std::optional<tex::CsvTable> aa;
       if (!o->aa.empty()) aa = tex::readCsvTable(o->aa);
       const auto t = tex::claimsTex(claims, verdicts, aa ? &*aa : nullptr);
       const std::string inputs = o->verdicts + " and " + claimsFile;
       files["claims.tex"] = withHeader("Verdicts, one entry per claim", inputs, t.defs);
       files["claims-table.tex"] = withHeader("Rows of the claims table", inputs, t.table);
+      auto textbook = all;
+      std::erase_if(textbook.claims, [](const claims::Claim& c) { return c.family != claims::kTextbookFamily; });
+      files["claims-textbook-table.tex"] =
+          withHeader("Rows of the textbook claims table", inputs, tex::textbookTableTex(textbook, allVerdicts));
       if (aa) files["aa-table.tex"] = withHeader("Rows of the A-vs-A table", o->aa, t.aa);
     } else if (reg->parsed()) {
       const std::string file = o->registerFile.empty() ? spec + "/ambiguities.md" : o->registerFile;

@@ -1,5 +1,6 @@
 #include "tex/claims_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -43,9 +44,41 @@ std::string informativeWords(const std::string& where, const std::string& value)
   throw InputError(where + ": informative '" + value + "': expected yes, no, n/a or not computed");
 }
 
+ClaimsTex claimsTexFrom(const claims::ClaimsFile& claims, const CsvTable& verdicts, const CsvTable* aa,
+                        const std::string& source);
+
 }  // namespace
 
+CsvTable familyRows(const CsvTable& verdicts, const std::string& family) {
+  CsvTable out = verdicts;
+  out.rows.clear();
+  const bool hasColumn = std::find(verdicts.header.begin(), verdicts.header.end(), "family") != verdicts.header.end();
+  if (!hasColumn) {
+    if (family == claims::kPaperFamily) out.rows = verdicts.rows;
+    return out;
+  }
+  // Line numbers in messages stay those of the file: where() counts rows, so keep a map.
+  for (std::size_t r = 0; r < verdicts.rows.size(); ++r)
+    if (verdicts.text(r, "family") == family) out.rows.push_back(verdicts.rows[r]);
+  return out;
+}
+
+std::string textbookTableTex(const claims::ClaimsFile& textbook, const CsvTable& verdicts) {
+  const CsvTable rows = familyRows(verdicts, claims::kTextbookFamily);
+  if (rows.rows.empty())
+    return "\\multicolumn{10}{@{}p{\\linewidth}@{}}{\\small\\emph{The textbook's claims were not evaluated: " +
+           escape(verdicts.path) + " holds no row of the family " + claims::kTextbookFamily + ".}}\\\\\n";
+  return claimsTexFrom(textbook, rows, nullptr, "Textbook").table;
+}
+
 ClaimsTex claimsTex(const claims::ClaimsFile& claims, const CsvTable& verdicts, const CsvTable* aa) {
+  return claimsTexFrom(claims, verdicts, aa, "Paper");
+}
+
+namespace {
+
+ClaimsTex claimsTexFrom(const claims::ClaimsFile& claims, const CsvTable& verdicts, const CsvTable* aa,
+                        const std::string& source) {
   const auto byId = rowsById(verdicts, "claim");
   for (const auto& [id, row] : byId) {
     bool known = false;
@@ -91,7 +124,7 @@ ClaimsTex claimsTex(const claims::ClaimsFile& claims, const CsvTable& verdicts, 
     out.table += c.id + " & " + escape(c.figure) + " & " + verdictCell(verdict) + " & " + effect + " " +
                  interval + " & " + hypothesis(c) + " & " + p + " & " + power + " & " + mde + " & " + paper + " & " +
                  informative + " \\\\*\n";
-    out.table += std::string("\\multicolumn{10}{@{}p{\\linewidth}@{}}{\\small\\emph{Paper, section ") + escape(c.section) +
+    out.table += std::string("\\multicolumn{10}{@{}p{\\linewidth}@{}}{\\small\\emph{") + source + ", section " + escape(c.section) +
                  ":} ``" + escapeQuote(c.quote) + "'' \\emph{Tested (" + escape(claims::testName(c.test)) +
                  "):} " + escape(verdicts.text(r, "statement")) + "}\\\\[2pt]\n";
   }
@@ -126,5 +159,7 @@ ClaimsTex claimsTex(const claims::ClaimsFile& claims, const CsvTable& verdicts, 
   }
   return out;
 }
+
+}  // namespace
 
 }  // namespace twofacets::tex

@@ -19,6 +19,16 @@ struct ClaimsTex {
 // claim (InputError otherwise): the table can then not silently drop or invent a claim.
 ClaimsTex claimsTex(const claims::ClaimsFile& claims, const CsvTable& verdicts, const CsvTable* aa);
 
+// The rows of claims.csv of one family (its family column); a table without that column (older
+// claims.csv, hand-made tables) holds the paper's family only.
+CsvTable familyRows(const CsvTable& verdicts, const std::string& family);
+
+// The rows of the textbook family's table (GEN/claims-textbook-table.tex): per claim of
+// `textbook` (a ClaimsFile of that family), its numbers as in the paper's table, then the
+// textbook's statement. `verdicts` must hold every one of them, or none (then one row says the
+// family was not evaluated); a row of the family that is not in `textbook` is an InputError.
+std::string textbookTableTex(const claims::ClaimsFile& textbook, const CsvTable& verdicts);
+
 // "reproduced" -> "reproduced", "not_reproduced" -> "not reproduced": the words the PDF shows.
 std::string verdictWords(const std::string& verdict);
 

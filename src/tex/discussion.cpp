@@ -8,6 +8,7 @@
 #include "config/toml_file.hpp"
 #include "core/error.hpp"
 #include "study/toml_fields.hpp"
+#include "tex/claims_table.hpp"
 #include "tex/latex.hpp"
 
 namespace twofacets::tex {
@@ -59,8 +60,10 @@ std::vector<Facet> readFacets(const std::string& path) {
   return out;
 }
 
-DiscussionTex discussionTex(const std::vector<Facet>& facets, const std::string& facetsFile, const CsvTable& claims,
+DiscussionTex discussionTex(const std::vector<Facet>& facets, const std::string& facetsFile, const CsvTable& allClaims,
                             const std::optional<CsvTable>& confirm, const std::optional<CsvTable>& shares) {
+  // The facets are those of the paper's thesis: the paper's family of claims only.
+  const CsvTable claims = familyRows(allClaims, twofacets::claims::kPaperFamily);
   const auto atDefaults = verdictsOf(claims, "verdict");
   std::set<std::string> grouped;
   for (const auto& f : facets) grouped.insert(f.claims.begin(), f.claims.end());

@@ -27,7 +27,7 @@ struct DiscussionTex {
   std::string table;  // rows of the facets table
 };
 
-// claims: claims.csv; confirm: the sensitivity study's confirm-verdicts.csv; shares: the
+// claims: claims.csv (its rows of the paper's family: familyRows in tex/claims_table.hpp); confirm: the sensitivity study's confirm-verdicts.csv; shares: the
 // robustness study's shares.csv. Every claim of claims.csv must be in exactly one facet and
 // every claim of a facet in claims.csv (InputError otherwise); confirm and shares, when given,
 // must hold every claim.

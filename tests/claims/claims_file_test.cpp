@@ -89,7 +89,9 @@ TEST(ClaimsFile, BadValuesNameTheirLocation) {
       {"paper_effect = 2.0\n", "", "", "paper_effect must lie beyond min_effect in the claimed direction (< -0)"},
       {"paper_effect = \"big\"\n", "", "", "key 'paper_effect' must be a number"},
       {"run_length = 5\n", "", "", "applies to summary 'adaptation_epoch' only"},
-      {"", "scenario = \"S1\"", "scenario = \"S3\"", "key 'scenario' must be one of S1, S2"},
+      {"", "scenario = \"S1\"", "scenario = \"S/3\"", "scenario must be a scenario name"},
+      {"", "summary = \"mean\"", "summary = \"total\"", "summary 'total' needs metric 'goals'"},
+      {"family = \"book\"\n", "", "", "key 'family' must be one of paper, textbook"},
       {"", "metric = \"steps\"", "metric = 3", "key 'metric' must be a string"},
       {"", "statement = \"a beats b\"\n", "", ":6:1: claim C1: missing key 'statement'"},
   };

@@ -21,12 +21,12 @@ cp "$plain"/*.toml "$data"/
 [[ -f $tmp/a/verdicts.json ]] || fail "no JSON sidecar"
 cmp -s "$tmp/a/verdicts.csv" "$tmp/b/verdicts.csv" || fail "claims CSV depends on --threads"
 cmp -s "$tmp/a/verdicts.json" "$tmp/b/verdicts.json" || fail "claims JSON depends on --threads"
-[[ $(head -1 "$tmp/a/verdicts.csv") == "claim,statement,verdict,statistic,p_value,p_adjusted,effect,ci_low,ci_high,n_seeds,power,alternative,mde,paper_effect,informative" ]] \
+[[ $(head -1 "$tmp/a/verdicts.csv") == "claim,statement,verdict,statistic,p_value,p_adjusted,effect,ci_low,ci_high,n_seeds,power,alternative,mde,paper_effect,informative,family" ]] \
   || fail "claims header"
 # Power at the stated alternative and the MDE: every claim has both, finite, and an
 # informative column that is n/a exactly for the reproduced ones.
-grep -v '^#' "$tmp/a/verdicts.csv" | tail -n +2 | awk -F, '{n = NF; if ($(n-3) !~ /^-?[0-9]/ || $(n-2) !~ /^-?[0-9]/ ||
-    ($3 == "reproduced") != ($n == "n/a")) bad = 1} END {exit bad}' || fail "power, mde or informative columns"
+grep -v '^#' "$tmp/a/verdicts.csv" | tail -n +2 | awk -F, '{n = NF; if ($(n-4) !~ /^-?[0-9]/ || $(n-3) !~ /^-?[0-9]/ || $n != "paper" ||
+    ($3 == "reproduced") != ($(n-1) == "n/a")) bad = 1} END {exit bad}' || fail "power, mde, informative or family columns"
 grep -q '"mde_definition"' "$tmp/a/verdicts.json" || fail "JSON lacks the MDE's definition"
 grep -v '^#' "$tmp/a/verdicts.csv" | cut -d, -f1,3 | tail -n +2 | tr '\n' ' ' | grep -qx "R,reproduced N,not_reproduced I,inconclusive S,not_reproduced " \
   || fail "verdicts: $(cut -d, -f1,3 "$tmp/a/verdicts.csv" | tr '\n' ' ')"

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "claims/claims_file.hpp"
 #include "core/files.hpp"
 #include "test_util.hpp"
 
@@ -88,10 +89,11 @@ TEST(Discussion, TheReportsFacetsFileCoversTheSpecsClaims) {
   const auto facets = readFacets(test::specDir() + "/../report/facets.toml");
   std::size_t n = 0;
   for (const auto& f : facets) n += f.claims.size();
-  const auto claims = readFileText(test::specPath("claims.toml"), kSpecFileLimit);
-  std::size_t registered = 0;
-  for (std::size_t at = 0; (at = claims.find("[[claim]]", at)) != std::string::npos; ++at) ++registered;
-  EXPECT_EQ(n, registered) << "every claim of spec/claims.toml in one facet of report/facets.toml";
+  // The facets are those of the paper's thesis: its family of claims (the textbook's are not).
+  const auto claims = claims::paperFamily(claims::readClaimsFile(test::specPath("claims.toml")));
+  const std::size_t registered = claims.claims.size();
+  EXPECT_GE(registered, 28u);
+  EXPECT_EQ(n, registered) << "every paper claim of spec/claims.toml in one facet of report/facets.toml";
 }
 
 }  // namespace

@@ -61,7 +61,7 @@ grep -q 'confirmation on seeds 5-9' out.txt && ok "the output reports the confir
 # The confirmed defaults are `twofacets claims` on a sweep of seeds 5-9.
 "$BIN" sweep --plan "$REPRO/figures.toml" --spec "$SPEC" --out swc --seeds 5-9 2>/dev/null &&
   "$BIN" merge --plan "$REPRO/figures.toml" --spec "$SPEC" --out swc --seeds 5-9 2>/dev/null &&
-  "$BIN" claims --results swc --claims "$SPEC/claims.toml" --spec "$SPEC" --out swc.csv --power-replicates 100 --no-mde ||
+  "$BIN" claims --results swc --claims "$SPEC/claims.toml" --family paper --spec "$SPEC" --out swc.csv --power-replicates 100 --no-mde ||
   fail "sweep/merge/claims of seeds 5-9 failed"
 cmp -s swc.csv s1/confirm/default/claims.csv && ok "confirmed defaults = twofacets claims on seeds 5-9" ||
   fail "confirmed defaults differ from twofacets claims on seeds 5-9"
@@ -70,7 +70,7 @@ cmp -s swc.csv s1/confirm/default/claims.csv && ok "confirmed defaults = twoface
 # which the studies skip).
 "$BIN" sweep --plan "$REPRO/figures.toml" --spec "$SPEC" --out sw --seeds 0-4 2>/dev/null &&
   "$BIN" merge --plan "$REPRO/figures.toml" --spec "$SPEC" --out sw --seeds 0-4 2>/dev/null &&
-  "$BIN" claims --results sw --claims "$SPEC/claims.toml" --spec "$SPEC" --out sw.csv --power-replicates 100 --no-mde ||
+  "$BIN" claims --results sw --claims "$SPEC/claims.toml" --family paper --spec "$SPEC" --out sw.csv --power-replicates 100 --no-mde ||
   fail "sweep/merge/claims failed"
 cmp -s sw.csv s1/default/claims.csv && ok "default reading = twofacets claims on a sweep" ||
   fail "default reading differs from twofacets claims"

@@ -67,10 +67,10 @@ TEST(StudyPoint, ClaimRowsAreReadBackAndCounted) {
   const std::string path = dir.write(
       "claims.csv",
       sealCsv("claim,statement,verdict,statistic,p_value,p_adjusted,effect,ci_low,ci_high,n_seeds,power,alternative,mde,"
-              "paper_effect,informative\n"
-              "C1,\"a, \"\"quoted\"\" one\",reproduced,1,0.001,0.01,2.5,1,4,10,0.9,1.5,1.2,2,n/a\n"
-              "C2,b,not_reproduced,1,0.5,1,-1,-2,0,10,0.1,0.5,0.4,1,yes\n"
-              "C3,c,inconclusive,1,0.2,0.4,0.5,-1,2,10,0.3,0.5,inf,0.5,no\n",
+              "paper_effect,informative,family\n"
+              "C1,\"a, \"\"quoted\"\" one\",reproduced,1,0.001,0.01,2.5,1,4,10,0.9,1.5,1.2,2,n/a,paper\n"
+              "C2,b,not_reproduced,1,0.5,1,-1,-2,0,10,0.1,0.5,0.4,1,yes,paper\n"
+              "C3,c,inconclusive,1,0.2,0.4,0.5,-1,2,10,0.3,0.5,inf,0.5,no,paper\n",
               std::string(64, 'a')));
   const auto rows = readClaimRows(path);
   ASSERT_EQ(rows.size(), 3u);

@@ -73,6 +73,9 @@ set(repro ${PROJECT_SOURCE_DIR}/reproduce)
 twofacets_script_test(cli_test unit 120 cli/cli_test.sh $<TARGET_FILE:twofacets> ${spec})
 twofacets_script_test(stats_cli_test unit 120 cli/stats_cli_test.sh $<TARGET_FILE:twofacets> ${data}/claims ${spec}
                       $<TARGET_FILE:twofacets_seal_fixtures>)
+# The textbook's claims (family textbook) on a small real run of the blocking and shortcut
+# scenarios (seeds 0-9): twofacets claims --family textbook, T1 and T3 recomputed from steps.csv.
+twofacets_script_test(textbook_claims_test unit 300 claims/textbook_claims_test.sh $<TARGET_FILE:twofacets> ${spec})
 # `run` under the time-step budget (issue 14, P5, O9): steps.csv, its seal and manifest record, refusals.
 twofacets_script_test(textbook_cli_test unit 120 cli/textbook_cli_test.sh $<TARGET_FILE:twofacets> ${spec})
 # sweep, merge, shards, resumption; the studies end to end; intermediate files that cannot be

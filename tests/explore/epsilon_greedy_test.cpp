@@ -92,7 +92,9 @@ TEST(EpsilonGreedy, B3_TiesAmongTheBestAreBrokenUniformly) {
 }
 
 TEST(EpsilonGreedy, B3_TiesAreNotBrokenByTheFirstIndex) {
-  // Under "the first best action" the first tied index would take every greedy draw.
+  // Under "the first best action" the first tied index would take every greedy draw. The bounds
+  // are 10 or more standard deviations from B3's expectation (0.25 and 0.475 of the draws), so a
+  // correct rule fails them with probability far below 1e-6.
   const Row q{1, 1, 1, 1};
   const Counts c = draw(q, 0.0, "first-index");
   EXPECT_LT(c[0], 0.26 * kDraws);

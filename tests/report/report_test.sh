@@ -54,12 +54,13 @@ for p in $pictures; do
 done
 
 # Claims: each id of the CSV at the start of a line of the claims table, followed by its
-# figure and its verdict in words.
+# figure (the paper's "3", "8a"; the textbook family's "S&B 8.4", "S&B Ex. 8.4") and its
+# verdict in words.
 check_claims() {  # CSV -> 0 iff every claim's row in the PDF shows the CSV's verdict
   local csv=$1 ok=0 id verdict words
   while IFS=, read -r id verdict; do
     words=${verdict//_/ }
-    grep -qE "^ *$id +[0-9a-z]+ +$words( |$)" "$tmp/report.txt" || { echo "claim $id: no row with verdict '$words'" >&2; ok=1; }
+    grep -qE "^ *$id +([0-9a-z]+|S&B( Ex\.)? [0-9.]+) +$words( |$)" "$tmp/report.txt" || { echo "claim $id: no row with verdict '$words'" >&2; ok=1; }
   done < <(python3 - "$csv" <<'PY'
 import csv, sys
 for row in csv.DictReader(l for l in open(sys.argv[1], newline='') if not l.startswith('# twofacets-seal ')):

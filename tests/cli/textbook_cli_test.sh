@@ -2,7 +2,7 @@
 # Command-line tests of `twofacets run` under the time-step budget (ctest label unit; issue 14,
 # spec/algorithms.md P5 and O9): steps.csv's header, rows, seal and manifest record for
 # `--scenario blocking --agent dynaq --seeds 0-4`; the same file on repetition and on one or two
-# threads; refusals with exit status 2 and one line on stderr (a change point past the budget,
+# threads; verify accepting it and refusing an edited copy; refusals with exit status 2 and one line on stderr (a change point past the budget,
 # an unknown explore.rule from --set and from a preset file, a folder that holds steps.csv).
 # Usage: tests/cli/textbook_cli_test.sh PATH_TO_TWOFACETS SPEC_DIR
 set -u
@@ -79,6 +79,15 @@ done
 grep -q '"epochs.csv"' "$m" && fail "the manifest records an epochs.csv"
 grep -q '"budget.steps": 3000' "$m" || fail "the manifest lacks budget.steps"
 "$bin" verify "$D" >/dev/null 2>"$tmp/verify.stderr" || fail "verify refuses the run: $(cat "$tmp/verify.stderr")"
+
+# A row edited after the run: verify refuses it (O5), exit 2, naming the file.
+mkdir -p "$tmp/damaged" && cp "$csv" "$m" "$tmp/damaged/"
+sed -i '3s/,0$/,1/' "$tmp/damaged/steps.csv"
+"$bin" verify "$tmp/damaged" >/dev/null 2>"$tmp/damaged.stderr"
+status=$?
+[ "$status" -eq 2 ] || fail "verify of an edited steps.csv: exit status $status, expected 2"
+grep -q "$tmp/damaged/steps.csv: the content does not match its seal" "$tmp/damaged.stderr" ||
+  fail "verify of an edited steps.csv: $(cat "$tmp/damaged.stderr")"
 
 # The same file again, and on one thread (P4).
 "$bin" run --scenario blocking --agent dynaq --seeds 0-4 --threads 1 --out "$tmp/D1" >/dev/null 2>&1 || fail "run --threads 1 failed"

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Command-line tests of `twofacets run` under the time-step budget (ctest label unit; issue 14,
 # spec/algorithms.md P5 and O9): steps.csv's header, rows, seal and manifest record for
-# `--scenario blocking --agent dynaq --seeds 0-4`; the same file on repetition and on one or two
-# threads; verify accepting it and refusing an edited copy; refusals with exit status 2 and one line on stderr (a change point past the budget,
-# an unknown explore.rule from --set and from a preset file, a folder that holds steps.csv).
+# `--scenario blocking --agent dynaq --seeds 0-4`; verify accepting it and refusing an edited
+# copy; the same file on one or two threads and for a sub-range of seeds; refusals with exit
+# status 2 and one line on stderr (a change point past the budget, an unknown explore.rule from
+# --set and from a preset file, a folder that holds steps.csv).
 # Usage: tests/cli/textbook_cli_test.sh PATH_TO_TWOFACETS SPEC_DIR
 set -u
 

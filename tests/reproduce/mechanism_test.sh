@@ -32,7 +32,8 @@ pairs=$(python3 -c 'import tomllib,sys; p=tomllib.load(open(sys.argv[1],"rb")); 
 # The floor is varied for rbe only; the baselines and the other agents keep theirs.
 [ "$(rows m1/pairs.csv | awk -F, '$1 == "f0.01-g0.999" && $6 == "0.01"' | cut -d, -f5 | sort -u)" = "rbe" ] &&
   ok "the floor is set for the floor agents only" || fail "agent floors: $(rows m1/pairs.csv | cut -d, -f1,5,6 | sort -u)"
-claims=$(grep -c '^\[\[claim\]\]' "$SPEC/claims.toml")
+# The studies evaluate the paper's family only (the textbook's claims carry family = "textbook").
+claims=$(($(grep -c '^\[\[claim\]\]' "$SPEC/claims.toml") - $(grep -c '^family = "textbook"' "$SPEC/claims.toml")))
 [ "$(rows m1/verdicts.csv | wc -l)" -eq $((claims * 3)) ] && ok "verdicts.csv: $claims claims x 3" ||
   fail "verdicts.csv has $(rows m1/verdicts.csv | wc -l) rows"
 for p in f0.01-g0.999 f0.05-g0.999 confirm; do

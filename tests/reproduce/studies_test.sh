@@ -24,7 +24,8 @@ grep -q '^A6-printed,A6,"detector test as printed in Figure 7, with a comma, and
   s1/readings.csv && ok "labels are RFC 4180 quoted" || fail "label quoting: $(grep A6 s1/readings.csv)"
 [ "$(head -1 s1/table.csv)" = "claim,default,A2-zero,A4-w0.1,A6-printed,best" ] && ok "table.csv columns" ||
   fail "table.csv header: $(head -1 s1/table.csv)"
-claims=$(grep -c '^\[\[claim\]\]' "$SPEC/claims.toml")
+# The studies evaluate the paper's family only (the textbook's claims carry family = "textbook").
+claims=$(($(grep -c '^\[\[claim\]\]' "$SPEC/claims.toml") - $(grep -c '^family = "textbook"' "$SPEC/claims.toml")))
 [ "$(($(rows s1/verdicts.csv | wc -l)))" -eq $((claims * 5)) ] && ok "verdicts.csv: $claims claims x 5 readings" ||
   fail "verdicts.csv has $(wc -l <s1/verdicts.csv) lines"
 [ "$(head -1 s1/verdicts.csv)" = "claim,reading,verdict,effect,ci_low,ci_high,p_adjusted" ] || fail "verdicts.csv header"

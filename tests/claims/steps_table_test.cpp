@@ -19,6 +19,7 @@
 #include "core/seal.hpp"
 #include "stats/holm.hpp"
 #include "tex/claims_table.hpp"
+#include "tex/discussion.hpp"
 
 namespace twofacets::claims {
 namespace {
@@ -303,6 +304,23 @@ TEST(Families, TheReportsTablesSplitByFamily) {
   // A textbook row the claims file does not hold is refused.
   const auto extra = tex::csvTableOf(header + textbookRow + "T9,\"u\",reproduced,1,0,0,1,1,1,10,1,1,1,1,n/a,textbook\n", "x.csv");
   EXPECT_NE(inputErrorOf([&] { tex::textbookTableTex(file, extra); }).find("claim T9 is not in"), std::string::npos);
+}
+
+// tex discussion: the facets are the paper's thesis; a textbook row in claims.csv is in none.
+TEST(Families, TheDiscussionReadsThePapersFamilyOnly) {
+  const std::vector<tex::Facet> facets{{"a", "A", "thesis", {"C1"}}};
+  const std::string header = "claim,verdict,family\n";
+  const auto t = tex::discussionTex(facets, "facets.toml",
+                                    tex::csvTableOf(header + "C1,reproduced,paper\nT1,inconclusive,textbook\n", "c.csv"),
+                                    std::nullopt, std::nullopt);
+  EXPECT_NE(t.defs.find("{total-claims}{1}"), std::string::npos) << t.defs;
+  EXPECT_EQ(t.table.find("T1"), std::string::npos) << t.table;
+  // A paper row outside every facet is still refused.
+  EXPECT_NE(inputErrorOf([&] {
+              tex::discussionTex(facets, "facets.toml", tex::csvTableOf(header + "C1,reproduced,paper\nC2,reproduced,paper\n", "c.csv"),
+                                 std::nullopt, std::nullopt);
+            }).find("claim C2 of c.csv is in no facet"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ namespace twofacets::cli {
 namespace {
 struct AaOptions : ResultsFlags {
   std::size_t repeats = 1000;
+  std::vector<std::string> families;
 };
 }  // namespace
 
@@ -25,11 +26,13 @@ Action addAa(CLI::App& app) {
   addResultsFlags(cmd, *o, "Output CSV, one row per claim", true);
   addNumberOption(cmd, "--repeats", o->repeats, "Random splits per claim")->capture_default_str();
   addThreadsFlag(cmd, o->threads, threadsOver("claims"));
+  cmd->add_option("--family", o->families, "Calibrate this family's claims (paper, textbook; repeatable); default: paper");
   return [o]() -> int {
     const ResultsInputs in = resolveResultsFlags(*o, o->repeats, "--repeats", true);
     const int threads = in.threads;
-    // The paper's claims only: the A-vs-A check calibrates the tests of the paper's family.
-    const auto file = claims::paperFamily(in.claims);
+    // The paper's claims unless --family says otherwise (the report's A-vs-A table is the paper's).
+    const auto file = o->families.empty() ? claims::paperFamily(in.claims)
+                                          : claims::onlyFamilies(in.claims, o->families, "--family");
     const std::uint64_t root = in.rootSeed;
     claims::TableCache cache(o->results);
     cache.preload(file.claims, threads);
@@ -50,7 +53,12 @@ Action addAa(CLI::App& app) {
     InputsHash inputs;
     inputs.add("format", "twofacets aa v1").add("claims_sha256", file.sha256).add("root_seed", std::to_string(root));
     inputs.add("repeats", std::to_string(o->repeats));
-    for (const auto& [path, sha] : cache.hashes()) inputs.add("epochs_sha256", sha);
+    if (!o->families.empty())
+      for (const auto& family : file.selectedFamilies) inputs.add("family", family);
+    for (const auto& [path, sha] : cache.hashes()) {
+      const bool steps = path.size() >= 9 && path.compare(path.size() - 9, 9, "steps.csv") == 0;
+      inputs.add(steps ? "steps_sha256" : "epochs_sha256", sha);
+    }
     createParentFolder(o->out, "--out");
     writeFileAtomic(o->out, claims::aaCsv(rows, file.family.alpha, inputs.hex()));
     return 0;

@@ -5,7 +5,8 @@
 # textbook`. Checks: five rows T1-T5 of family textbook on 10 seeds; the effects of T1 and T3
 # recomputed here from steps.csv with awk (goals in a window = cumulative at its end minus
 # cumulative before it); a claims run of every family on this folder fails (exit 2, one line)
-# for the paper's missing epochs.csv; --family with a name the file does not hold is refused.
+# for the paper's missing epochs.csv; --family with a name the file does not hold is refused;
+# aa --family textbook calibrates the five tests.
 # Usage: tests/claims/textbook_claims_test.sh PATH_TO_TWOFACETS SPEC_DIR
 set -u
 
@@ -62,6 +63,12 @@ t1=$(awk -v x="$(mean_goals blocking dynaq_plus 1001 3000)" -v y="$(mean_goals b
 close_to "$(column effect T1)" "$t1" || fail "T1 effect $(column effect T1), steps.csv gives $t1"
 t3=$(awk -v x="$(mean_goals shortcut dynaq 5001 6000)" 'BEGIN { printf "%.12f", x - 68.5 }')
 close_to "$(column effect T3)" "$t3" || fail "T3 effect $(column effect T3), steps.csv gives $t3"
+
+# The A-vs-A calibration of the textbook's tests: one row per claim, on its first agent.
+"$bin" aa --results "$R" --family textbook --spec "$spec" --out "$tmp/aa.csv" --repeats 50 --threads 2 \
+  2>"$tmp/aa.stderr" || fail "aa --family textbook: $(cat "$tmp/aa.stderr")"
+aa_rows=$(grep -v '^#' "$tmp/aa.csv" | tail -n +2 | cut -d, -f1,2 | tr '\n' ' ')
+[[ $aa_rows == "T1,dynaq_plus T2,dynaq_plus T3,dynaq T4,dynaq_plus T5,action_bonus " ]] || fail "aa rows: '$aa_rows'"
 
 # Every family by default: the paper's claims need their epochs.csv, which this folder lacks.
 "$bin" claims --results "$R" --spec "$spec" --out "$tmp/all.csv" >/dev/null 2>"$tmp/all.stderr"

@@ -45,14 +45,14 @@ Action addCross(CLI::App& app) {
     options.mde = false;  // exploratory: the power at the stated alternative is enough
     const auto ev = claims::evaluateClaims(swapped, o->results, options);
     const std::string csv = claims::claimsCsv(ev);
-    std::vector<std::pair<std::string, std::string>> files{{o->out, csv}, {claims::sidecarPath(o->out), claims::claimsJson(ev)}};
-    if (paper) {
-      const Unsealed u = unsealCsv(csv, o->out);
-      files.push_back({o->tex, study::crossTableTex(plan, *paper, tex::csvTableOf(std::string(u.body), o->out))});
-    }
+    std::string table;  // made before anything is written: a bad --verdicts leaves no output
+    if (paper) table = study::crossTableTex(plan, *paper, tex::csvTableOf(std::string(unsealCsv(csv, o->out).body), o->out));
     createParentFolder(o->out, "--out");
     if (!o->tex.empty()) createParentFolder(o->tex, "--tex");
-    writeFilesTogether(files);
+    writeFilesTogether({{o->out, csv}, {claims::sidecarPath(o->out), claims::claimsJson(ev)}});
+    // The report's table may live in another folder (the report's gen/); it is written last, so
+    // a table on disk always has its cross.csv beside the results.
+    if (paper) writeFileAtomic(o->tex, table);
     return 0;
   };
 }

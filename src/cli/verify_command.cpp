@@ -18,7 +18,7 @@ Action addVerify(CLI::App& app) {
       total.jsonFiles += s.jsonFiles;
       total.resultPairs += s.resultPairs;
     }
-    std::fprintf(stderr, "verify: %llu CSV files, %llu JSON files, %llu epochs.csv with their manifests: intact\n",
+    std::fprintf(stderr, "verify: %llu CSV files, %llu JSON files, %llu results files (epochs.csv, steps.csv) with their manifests: intact\n",
                  static_cast<unsigned long long>(total.csvFiles), static_cast<unsigned long long>(total.jsonFiles),
                  static_cast<unsigned long long>(total.resultPairs));
     return 0;

@@ -8,6 +8,7 @@
 #include "core/files.hpp"
 #include "core/json_seal.hpp"
 #include "core/seal.hpp"
+#include "claims/steps_table.hpp"
 #include "run/chunks.hpp"
 #include "run/results_check.hpp"
 
@@ -29,6 +30,15 @@ void verifyFile(const fs::path& p, VerifySummary& s) {
       const auto row = parseEpochRow(body.substr(firstRow, body.find('\n', firstRow) - firstRow));
       if (!row) throw InputError(path + ":2: not an epochs.csv row");
       (void)readCheckedEpochs(path, std::string(row->scenario), std::string(row->agent));
+      ++s.resultPairs;
+    } else if (p.filename() == "steps.csv") {
+      // O9: the same check for a run under the time-step budget; its reader checks the manifest.
+      const std::string_view body = unsealCsv(text, path).body;
+      const auto firstRow = body.find('\n') + 1;
+      const std::string_view row = body.substr(firstRow, body.find('\n', firstRow) - firstRow);
+      const auto c1 = row.find(','), c2 = c1 == std::string_view::npos ? c1 : row.find(',', c1 + 1);
+      if (firstRow == 0 || c2 == std::string_view::npos) throw InputError(path + ":2: not a steps.csv row");
+      (void)claims::readStepTable(path, std::string(row.substr(0, c1)), std::string(row.substr(c1 + 1, c2 - c1 - 1)));
       ++s.resultPairs;
     }
   } else if (ext == ".json") {

@@ -10,7 +10,7 @@ namespace twofacets {
 struct VerifySummary {
   std::uint64_t csvFiles = 0;     // sealed CSVs checked (chunks, epochs.csv, tables)
   std::uint64_t jsonFiles = 0;    // sealed manifests and sidecars checked
-  std::uint64_t resultPairs = 0;  // epochs.csv checked against the manifest beside it
+  std::uint64_t resultPairs = 0;  // epochs.csv or steps.csv checked against the manifest beside it
 };
 
 // A file: a .csv must carry an intact seal, a .json must be a sealed document; an epochs.csv is

@@ -90,6 +90,17 @@ status=$?
 grep -q "$tmp/damaged/steps.csv: the content does not match its seal" "$tmp/damaged.stderr" ||
   fail "verify of an edited steps.csv: $(cat "$tmp/damaged.stderr")"
 
+# A sealed steps.csv of other seeds beside this run's manifest: verify checks it against the
+# manifest (O9) and refuses it, exit 2, naming the file.
+"$bin" run --scenario blocking --agent dynaq --seeds 5-6 --out "$tmp/other" >/dev/null 2>&1 || fail "run 5-6 failed"
+mkdir -p "$tmp/mixed" && cp "$m" "$tmp/mixed/" && cp "$tmp/other/steps.csv" "$tmp/mixed/"
+"$bin" verify "$tmp/mixed" >/dev/null 2>"$tmp/mixed.stderr"
+status=$?
+[ "$status" -eq 2 ] || fail "verify of another run's steps.csv: exit status $status, expected 2"
+grep -q "$tmp/mixed/" "$tmp/mixed.stderr" || fail "verify of another run's steps.csv: $(cat "$tmp/mixed.stderr")"
+grep -q "results files (epochs.csv, steps.csv) with their manifests: intact" "$tmp/verify.stderr" &&
+  grep -q " 1 results files" "$tmp/verify.stderr" || fail "verify did not count the run's steps.csv: $(cat "$tmp/verify.stderr")"
+
 # The same file again, and on one thread (P4).
 "$bin" run --scenario blocking --agent dynaq --seeds 0-4 --threads 1 --out "$tmp/D1" >/dev/null 2>&1 || fail "run --threads 1 failed"
 cmp -s "$csv" "$tmp/D1/steps.csv" || fail "steps.csv differs on one thread"

@@ -85,5 +85,22 @@ TEST(Cross, NoClaimToSubstituteIsAnError) {
   EXPECT_THAT(test::inputErrorOf([&] { study::crossClaims(paper, plan); }), ::testing::HasSubstr("no claim of"));
 }
 
+// The table's marks and counts read the verdicts as claims.csv writes them.
+TEST(Cross, TableMarksAndCountsEachVerdict) {
+  study::CrossPlan plan;
+  plan.learners = {"dynaq", "dynaq_plus"};
+  tex::CsvTable paper{"claims.csv", {"claim", "verdict", "effect"}, {{"C7", "inconclusive", "13"}}};
+  tex::CsvTable cross{"cross.csv",
+                      {"claim", "verdict", "effect"},
+                      {{"C7:dae=dynaq", "not_reproduced", "-0.5"}, {"C7:dae=dynaq_plus", "reproduced", "-1.25"}}};
+  const std::string t = study::crossTableTex(plan, paper, cross);
+  EXPECT_THAT(t, ::testing::HasSubstr("C7 & \\texttt{dae} & ? 13 & N -0.5 & \\textbf{R} -1.2"));
+  EXPECT_THAT(t, ::testing::HasSubstr("\\texttt{dynaq}: 0 reproduced, 1 not reproduced, 0 inconclusive"));
+  EXPECT_THAT(t, ::testing::HasSubstr("\\texttt{dynaq\\_plus}: 1 reproduced, 0 not reproduced, 0 inconclusive"));
+  cross.rows.pop_back();
+  EXPECT_THAT(test::inputErrorOf([&] { study::crossTableTex(plan, paper, cross); }),
+              ::testing::HasSubstr("cross.csv: no row for C7:dae=dynaq_plus"));
+}
+
 }  // namespace
 }  // namespace twofacets

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -17,6 +18,9 @@
 #include "core/files.hpp"
 #include "core/json_seal.hpp"
 #include "core/seal.hpp"
+#include "env/environment.hpp"
+#include "maze/maze.hpp"
+#include "maze/optimal.hpp"
 #include "stats/holm.hpp"
 #include "tex/claims_table.hpp"
 #include "tex/discussion.hpp"
@@ -321,6 +325,67 @@ TEST(Families, TheDiscussionReadsThePapersFamilyOnly) {
                                  std::nullopt, std::nullopt);
             }).find("claim C2 of c.csv is in no facet"),
             std::string::npos);
+}
+
+// Expected time steps from the start to the goal of an epsilon-greedy learner whose greedy
+// moves follow shortest paths of `policy` (ties uniform; with probability epsilon a uniform move
+// of the four), walking in `world`: value iteration on the expected steps to go.
+double expectedEpisodeSteps(const Maze& policy, const Maze& world, double epsilon) {
+  const auto dist = distancesFrom(policy, policy.goal);
+  const Environment env(world);
+  std::vector<double> togo(static_cast<std::size_t>(world.size()), 0.0), next = togo;
+  for (int sweep = 0; sweep < 20000; ++sweep) {
+    for (int s = 0; s < world.size(); ++s) {
+      if (!world.isFree(s) || s == world.goal) continue;
+      std::vector<int> greedy;
+      int best = kUnreachable;
+      for (int a = 0; a < kActions; ++a) {
+        const int n = neighbour(policy, s, a);
+        const int d = n < 0 ? kUnreachable : dist[static_cast<std::size_t>(n)];
+        if (d == kUnreachable) continue;
+        if (best == kUnreachable || d < best) {
+          greedy.clear();
+          best = d;
+        }
+        if (d == best) greedy.push_back(a);
+      }
+      double v = 1.0;
+      for (int a = 0; a < kActions; ++a) {
+        const bool isGreedy = std::find(greedy.begin(), greedy.end(), a) != greedy.end();
+        const double p = epsilon / kActions + (isGreedy ? (1.0 - epsilon) / static_cast<double>(greedy.size()) : 0.0);
+        v += p * togo[static_cast<std::size_t>(env.step(s, a).next)];
+      }
+      next[static_cast<std::size_t>(s)] = v;
+    }
+    togo.swap(next);
+  }
+  return togo[static_cast<std::size_t>(world.start)];
+}
+
+double round1(double x) { return std::round(10.0 * x) / 10.0; }
+
+// spec/claims.md "The textbook's claims": the thresholds and margins of T1-T5 follow from the
+// mazes and epsilon 0.1 alone, as registered.
+TEST(Families, TheTextbookThresholdsFollowFromTheMazesAndEpsilon) {
+  const auto maze = [](const char* name) { return loadMaze(twofacets::test::specPath(std::string("mazes/") + name)); };
+  const Maze s1 = maze("shortcut-1.maze"), s2 = maze("shortcut-2.maze"), b2 = maze("blocking-2.maze");
+  ASSERT_EQ(shortestPathLength(s1), 16);
+  ASSERT_EQ(shortestPathLength(s2), 10);
+  const double long16 = expectedEpisodeSteps(b2, b2, 0.1), short10 = expectedEpisodeSteps(s2, s2, 0.1);
+  EXPECT_NEAR(long16, 17.92, 0.005);
+  EXPECT_NEAR(short10, 11.264, 0.0005);
+  EXPECT_NEAR(expectedEpisodeSteps(s1, s1, 0.1), long16, 1e-9);      // the same 16-step geometry
+  EXPECT_NEAR(expectedEpisodeSteps(s1, s2, 0.1), long16, 0.01);      // the old policy in the new maze
+  const double factor = (long16 / 16 + short10 / 10) / 2;
+  const auto spec = readClaimsFile(twofacets::test::specPath("claims.toml"));
+  auto claim = [&](const std::string& id) {
+    const auto it = std::find_if(spec.claims.begin(), spec.claims.end(), [&](const Claim& c) { return c.id == id; });
+    EXPECT_NE(it, spec.claims.end()) << id;
+    return it == spec.claims.end() ? Claim{} : *it;
+  };
+  for (const char* id : {"T3", "T4", "T5"}) EXPECT_EQ(claim(id).threshold, round1(1000 / (13 * factor))) << id;
+  EXPECT_EQ(claim("T1").minEffect, round1(0.05 * 2000 / long16));
+  EXPECT_EQ(claim("T2").minEffect, round1(0.05 * 3000 / short10));
 }
 
 }  // namespace

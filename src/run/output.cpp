@@ -48,15 +48,19 @@ struct LineBuffer {
 
 }  // namespace
 
-void requireResultsFit(const SeedRange& seeds, int epochs, const std::string& flag) {
-  constexpr std::uint64_t kMinRowBytes = 22;
-  const std::uint64_t maxRows = kResultsFileLimit / kMinRowBytes;
-  const std::uint64_t n = seeds.count(), e = static_cast<std::uint64_t>(std::max(epochs, 0));
-  if (e != 0 && n > maxRows / e)
+void requireRowsFit(const SeedRange& seeds, std::uint64_t rowsPerSeed, std::uint64_t minRowBytes, const char* unit,
+                    const char* file, const std::string& flag) {
+  const std::uint64_t maxRows = kResultsFileLimit / minRowBytes;
+  const std::uint64_t n = seeds.count();
+  if (rowsPerSeed != 0 && n > maxRows / rowsPerSeed)
     throw InputError(flag + " " + std::to_string(seeds.first) + "-" + std::to_string(seeds.last) + ": " +
-                     std::to_string(n) + " seeds x " + std::to_string(e) + " epochs is more than the " +
-                     std::to_string(maxRows) + " rows an epochs.csv of at most " + std::to_string(kResultsFileLimit) +
+                     std::to_string(n) + " seeds x " + std::to_string(rowsPerSeed) + " " + unit + " is more than the " +
+                     std::to_string(maxRows) + " rows " + file + " of at most " + std::to_string(kResultsFileLimit) +
                      " bytes can hold");
+}
+
+void requireResultsFit(const SeedRange& seeds, int epochs, const std::string& flag) {
+  requireRowsFit(seeds, static_cast<std::uint64_t>(std::max(epochs, 0)), 22, "epochs", "an epochs.csv", flag);
 }
 
 std::string epochsCsvLines(const Scenario& scenario, const AgentParams& agent, const SeedResult& r) {

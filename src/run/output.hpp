@@ -21,6 +21,10 @@ inline constexpr const char* kEpochsHeader =
 // are refused before any is computed: "FLAG A-B: N seeds x M epochs ...". Below that, memory that
 // runs out ends the command with main.cpp's one line "out of memory: ..." (exit 1).
 void requireResultsFit(const SeedRange& seeds, int epochs, const std::string& flag);
+// The check itself, for any results file of `rowsPerSeed` rows a seed and rows of at least
+// `minRowBytes`: "FLAG A-B: N seeds x M <unit> is more than the R rows <file> of at most ... bytes can hold".
+void requireRowsFit(const SeedRange& seeds, std::uint64_t rowsPerSeed, std::uint64_t minRowBytes, const char* unit,
+                    const char* file, const std::string& flag);
 
 // epochs.csv's header and rows; the file as written is this sealed with the run's parameters
 // (sealCsv(body, runParamsSha256(config)), core/seal.hpp).

@@ -8,18 +8,13 @@
 #include "core/json_seal.hpp"
 #include "core/seal.hpp"
 #include "run/manifest_document.hpp"
+#include "run/output.hpp"
 
 namespace twofacets {
 
 void requireStepsFit(const SeedRange& seeds, long long budget, const std::string& flag) {
-  constexpr std::uint64_t kMinRowBytes = 10;  // "a,b,0,1,0\n"
-  const std::uint64_t maxRows = kResultsFileLimit / kMinRowBytes;
-  const std::uint64_t n = seeds.count(), b = static_cast<std::uint64_t>(budget < 0 ? 0 : budget);
-  if (b != 0 && n > maxRows / b)
-    throw InputError(flag + " " + std::to_string(seeds.first) + "-" + std::to_string(seeds.last) + ": " +
-                     std::to_string(n) + " seeds x " + std::to_string(b) + " time steps is more than the " +
-                     std::to_string(maxRows) + " rows a steps.csv of at most " + std::to_string(kResultsFileLimit) +
-                     " bytes can hold");
+  // A row is at least "a,b,0,1,0\n", 10 bytes.
+  requireRowsFit(seeds, static_cast<std::uint64_t>(budget < 0 ? 0 : budget), 10, "time steps", "a steps.csv", flag);
 }
 
 std::string stepsCsvLines(const Scenario& scenario, const AgentParams& agent, const SeedResult& r) {

@@ -10,16 +10,7 @@
 # Usage: tests/claims/textbook_claims_test.sh PATH_TO_TWOFACETS SPEC_DIR
 set -u
 
-bin=${1:?usage: textbook_claims_test.sh PATH_TO_TWOFACETS SPEC_DIR}
-spec=${2:?usage: textbook_claims_test.sh PATH_TO_TWOFACETS SPEC_DIR}
-export TWOFACETS_SPEC_DIR=$spec
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
+. "$(dirname "$0")/../cli/cli_script_lib.sh"
 
 R=$tmp/results
 for pair in blocking/dynaq blocking/dynaq_plus shortcut/dynaq shortcut/dynaq_plus shortcut/action_bonus; do
@@ -80,8 +71,4 @@ grep -q "/S1/.*/epochs.csv: cannot open file" "$tmp/all.stderr" || fail "all fam
 status=$?
 [[ $status -eq 2 ]] && grep -q -- "--family book: no claim of" "$tmp/book.stderr" || fail "--family book: exit $status, $(cat "$tmp/book.stderr")"
 
-if [ "$failures" -ne 0 ]; then
-  echo "$failures check(s) failed" >&2
-  exit 1
-fi
-echo "textbook claims: all checks passed"
+finish

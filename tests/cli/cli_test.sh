@@ -5,17 +5,7 @@
 # and that every malformed input exits with status 2, one line on stderr and no epochs.csv.
 set -u
 
-bin=${1:?usage: cli_test.sh PATH_TO_TWOFACETS SPEC_DIR}
-spec=${2:?usage: cli_test.sh PATH_TO_TWOFACETS SPEC_DIR}
-export TWOFACETS_SPEC_DIR=$spec
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
+. "$(dirname "$0")/cli_script_lib.sh"
 
 # run_ok NAME ARGS...: runs `twofacets run ARGS... --out $tmp/NAME` and expects success.
 run_ok() {
@@ -275,8 +265,4 @@ grep -q -- --seeds "$tmp/runhelp.out" || fail "twofacets run --help does not men
 "$bin" >/dev/null 2>&1
 [ $? -eq 2 ] || fail "twofacets with no subcommand should exit 2"
 
-if [ "$failures" -ne 0 ]; then
-  echo "cli_test: $failures failure(s)" >&2
-  exit 1
-fi
-echo "cli_test: all passed"
+finish

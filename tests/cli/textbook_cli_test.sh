@@ -8,17 +8,7 @@
 # Usage: tests/cli/textbook_cli_test.sh PATH_TO_TWOFACETS SPEC_DIR
 set -u
 
-bin=${1:?usage: textbook_cli_test.sh PATH_TO_TWOFACETS SPEC_DIR}
-spec=${2:?usage: textbook_cli_test.sh PATH_TO_TWOFACETS SPEC_DIR}
-export TWOFACETS_SPEC_DIR=$spec
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
+. "$(dirname "$0")/cli_script_lib.sh"
 
 # input_error NAME PATTERN ARGS...: `twofacets run ARGS... --out $tmp/NAME` must exit with 2,
 # print exactly one line on stderr matching PATTERN and write neither steps.csv nor a manifest.
@@ -134,8 +124,4 @@ timeout 60 "$bin" run --scenario blocking --agent dynaq_plus --seeds 0-1 --out "
 [ "$(grep -c '^blocking,dynaq_plus,' "$csv")" -eq 6000 ] || fail "--replace did not replace steps.csv"
 grep -q '"agent": "dynaq_plus"' "$D/manifest.json" || fail "--replace did not write the new manifest"
 
-if [ "$failures" -ne 0 ]; then
-  echo "$failures failure(s)" >&2
-  exit 1
-fi
-echo "textbook_cli_test: all checks passed"
+finish

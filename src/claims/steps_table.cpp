@@ -4,52 +4,13 @@
 #include <limits>
 #include <string_view>
 
-#include <nlohmann/json.hpp>
-
 #include "core/error.hpp"
 #include "core/files.hpp"
-#include "core/json_seal.hpp"
 #include "core/seal.hpp"
 #include "run/results_check.hpp"
 
 namespace twofacets::claims {
 namespace {
-
-// What the manifest beside a steps.csv records about it (O9), checked against the file's seal
-// as readCheckedEpochs (run/results_check.cpp) does for an epochs.csv.
-struct Recorded {
-  std::uint64_t firstSeed = 0, lastSeed = 0;
-  long long steps = 0;
-};
-
-Recorded checkManifest(const std::string& path, const Seal& seal, const std::string& scenario, const std::string& agent) {
-  const std::string mpath = manifestPathOf(path);
-  const auto mtext = readFileIfPresent(mpath);
-  if (!mtext) throw InputError(mpath + ": missing: every steps.csv needs the manifest.json that `run` wrote beside it");
-  const auto m = unsealJson(*mtext, mpath);
-  auto fail = [&](const std::string& why) { throw InputError(mpath + ": " + why); };
-  Recorded r;
-  try {
-    if (m.at("scenario").get<std::string>() != scenario || m.at("agent").get<std::string>() != agent)
-      fail("the manifest of " + m.at("scenario").get<std::string>() + "/" + m.at("agent").get<std::string>() +
-           ", not of " + scenario + "/" + agent);
-    if (!m.contains("outputs") || !m.at("outputs").contains("steps.csv"))
-      fail("records no steps.csv (not a run under a time-step budget?)");
-    const auto& o = m.at("outputs").at("steps.csv");
-    if (o.at("lines").get<std::uint64_t>() != seal.lines || o.at("inputs").get<std::string>() != seal.inputs ||
-        o.at("sha256").get<std::string>() != seal.sha256)
-      fail("does not match " + path + " (the steps.csv it records has another seal: replaced or mixed)");
-    if (m.at("params_sha256").get<std::string>() != seal.inputs)
-      fail("its parameters are not those " + path + " was made with");
-    r.firstSeed = o.at("seeds").at("first").get<std::uint64_t>();
-    r.lastSeed = o.at("seeds").at("last").get<std::uint64_t>();
-    r.steps = o.at("steps").get<long long>();
-    if (r.firstSeed > r.lastSeed || r.steps < 1) fail("the seeds or steps it records are out of range");
-  } catch (const nlohmann::json::exception& e) {
-    fail(std::string("not a run's manifest (") + e.what() + ")");
-  }
-  return r;
-}
 
 template <class T>
 bool parseNumber(std::string_view s, T& out) {
@@ -68,12 +29,12 @@ StepTable readStepTable(const std::string& path, const std::string& scenario, co
   auto text = readFileIfPresent(path);
   if (!text) throw InputError(path + ": cannot open file (results of scenario " + scenario + ", agent " + agent + ")");
   const Unsealed u = unsealCsv(*text, path);
-  const Recorded rec = checkManifest(path, u.seal, scenario, agent);
-  const std::uint64_t seedCount = rec.lastSeed - rec.firstSeed + 1;
-  if (seedCount == 0 || seedCount > std::numeric_limits<std::size_t>::max() / static_cast<std::uint64_t>(rec.steps) ||
-      seedCount * static_cast<std::uint64_t>(rec.steps) > u.seal.lines)
-    throw InputError(manifestPathOf(path) + ": records seeds " + std::to_string(rec.firstSeed) + "-" +
-                     std::to_string(rec.lastSeed) + " x " + std::to_string(rec.steps) + " steps, more rows than " + path +
+  const RecordedResults rec = checkRecordedResults(path, u.seal, kStepsKind, scenario, agent);
+  const std::uint64_t seedCount = rec.seeds.last - rec.seeds.first + 1;
+  if (seedCount == 0 || seedCount > std::numeric_limits<std::size_t>::max() / static_cast<std::uint64_t>(rec.count) ||
+      seedCount * static_cast<std::uint64_t>(rec.count) > u.seal.lines)
+    throw InputError(manifestPathOf(path) + ": records seeds " + std::to_string(rec.seeds.first) + "-" +
+                     std::to_string(rec.seeds.last) + " x " + std::to_string(rec.count) + " steps, more rows than " + path +
                      " has lines");
 
   const std::string_view all = u.body;
@@ -100,12 +61,12 @@ StepTable readStepTable(const std::string& path, const std::string& scenario, co
   t.scenario = scenario;
   t.agent = agent;
   t.sha256 = sha256Hex(*text);
-  t.steps = rec.steps;
+  t.steps = rec.count;
   t.seeds.reserve(seedCount);
-  t.cumulative.reserve(static_cast<std::size_t>(seedCount * static_cast<std::uint64_t>(rec.steps)));
+  t.cumulative.reserve(static_cast<std::size_t>(seedCount * static_cast<std::uint64_t>(rec.count)));
 
   const std::string prefix = scenario + "," + agent + ",";
-  std::uint64_t seed = rec.firstSeed;
+  std::uint64_t seed = rec.seeds.first;
   long long step = 1;  // the (seed, step) the next row must hold
   std::int32_t previous = 0;
   std::string_view f[3];
@@ -133,12 +94,12 @@ StepTable readStepTable(const std::string& path, const std::string& scenario, co
       fail("cumulative_reward '" + std::string(f[2]) + "' is not a whole number >= 0");
     if (t.seeds.size() == seedCount)
       fail("seed " + std::to_string(rowSeed) + " step " + std::to_string(rowStep) + ": more rows than the manifest's seeds " +
-           std::to_string(rec.firstSeed) + "-" + std::to_string(rec.lastSeed) + " x " + std::to_string(rec.steps) +
+           std::to_string(rec.seeds.first) + "-" + std::to_string(rec.seeds.last) + " x " + std::to_string(rec.count) +
            " steps");
     if (rowSeed != seed || rowStep != step)
       fail("seed " + std::to_string(rowSeed) + " step " + std::to_string(rowStep) + ", expected seed " +
            std::to_string(seed) + " step " + std::to_string(step) +
-           " (every seed of the manifest's range in ascending order, each with its steps 1.." + std::to_string(rec.steps) +
+           " (every seed of the manifest's range in ascending order, each with its steps 1.." + std::to_string(rec.count) +
            " in order)");
     if (cum < previous) fail("cumulative_reward " + std::to_string(cum) + " falls from " + std::to_string(previous));
     if (cum > previous + 1)
@@ -146,7 +107,7 @@ StepTable readStepTable(const std::string& path, const std::string& scenario, co
            " by more than one goal in a step");
     t.cumulative.push_back(cum);
     previous = cum;
-    if (step == rec.steps) {
+    if (step == rec.count) {
       t.seeds.push_back(seed);
       ++seed;
       step = 1;
@@ -157,8 +118,8 @@ StepTable readStepTable(const std::string& path, const std::string& scenario, co
   }
   if (t.seeds.size() != seedCount)
     throw InputError(path + ": ends at seed " + std::to_string(seed) + " step " + std::to_string(step) +
-                     ", its manifest records seeds " + std::to_string(rec.firstSeed) + "-" +
-                     std::to_string(rec.lastSeed) + " x " + std::to_string(rec.steps) + " steps");
+                     ", its manifest records seeds " + std::to_string(rec.seeds.first) + "-" +
+                     std::to_string(rec.seeds.last) + " x " + std::to_string(rec.count) + " steps");
   return t;
 }
 

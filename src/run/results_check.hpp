@@ -4,9 +4,11 @@
 // recording exactly this file (its seal, its seeds, its epochs). A file that fails any of these
 // is refused with a one-line InputError naming it and what is wrong; nothing reads it.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
+#include "core/seal.hpp"
 #include "run/sweep.hpp"
 
 namespace twofacets {
@@ -19,6 +21,29 @@ struct CheckedEpochs {
   std::string paramsSha256;    // the run's parameters (run/identity.hpp)
   std::string_view body() const { return std::string_view(text).substr(0, bodySize); }
 };
+
+// How a results file and the manifest beside it are named in messages (O6 epochs.csv, O9 steps.csv).
+struct ResultsKind {
+  const char* file;          // "epochs.csv": the file, and its key under the manifest's "outputs"
+  const char* countKey;      // "epochs": the per-seed count the record holds
+  const char* writers;       // "`run` or `merge`": what writes such a manifest
+  const char* manifestKind;  // "a run's or merge's"
+  const char* noRecordHint;  // why a manifest may record no such file
+};
+inline constexpr ResultsKind kEpochsKind{"epochs.csv", "epochs", "`run` or `merge`", "a run's or merge's",
+                                         "a sweep folder that was not merged since its last sweep?"};
+inline constexpr ResultsKind kStepsKind{"steps.csv", "steps", "`run`", "a run's", "not a run under a time-step budget?"};
+
+// What the manifest beside a results file records of it, once checked: the manifest sealed, of
+// `scenario`/`agent`, recording exactly `seal` and made with its parameters, its seeds and count
+// in range. Otherwise a one-line InputError naming the manifest.
+struct RecordedResults {
+  SeedRange seeds;
+  std::int64_t count = 0;    // epochs or time steps a seed
+  std::string paramsSha256;  // the run's parameters (run/identity.hpp)
+};
+RecordedResults checkRecordedResults(const std::string& path, const Seal& seal, const ResultsKind& kind,
+                                     const std::string& scenario, const std::string& agent);
 
 CheckedEpochs readCheckedEpochs(const std::string& epochsPath, const std::string& scenario, const std::string& agent);
 

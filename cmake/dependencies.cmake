@@ -1,6 +1,6 @@
 # Every dependency comes from a Debian package (scripts/install-deps.sh); nothing is vendored
 # or downloaded. Libraries without an imported target get an INTERFACE wrapper here.
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # only property/maze_prop links it (value iteration, an oracle for M3)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # maze/slip_values (M3a, policy iteration); property/maze_prop (value iteration, an oracle for M3)
 find_package(Boost 1.74 REQUIRED CONFIG)
 find_package(Armadillo REQUIRED)  # only tests/stats (stats_oracle_test) links it (an independent oracle)
 find_package(CLI11 REQUIRED CONFIG)

@@ -28,6 +28,8 @@ target_sources(twofacets_core PRIVATE study/mechanism_probe.cpp study/mechanism_
   tex/mechanism.cpp)  # the mechanism study (issue 13 item 3)
 target_sources(twofacets_core PRIVATE textbook/plan.cpp textbook/curves.cpp textbook/tex.cpp)  # the textbook's figures (issue 14 item 4)
 target_sources(twofacets_core PRIVATE study/cross.cpp)  # the cross-comparison (issue 14 item 3)
+target_sources(twofacets_core PRIVATE maze/slip_values.cpp study/stochastic_plan.cpp study/stochastic.cpp
+  tex/stochastic.cpp)  # the stochastic mazes (issue 15 item 1)
 add_dependencies(twofacets_core twofacets_version_info)
 target_compile_features(twofacets_core PUBLIC cxx_std_20)
 target_include_directories(twofacets_core PUBLIC
@@ -36,7 +38,7 @@ target_include_directories(twofacets_core PUBLIC
 target_compile_definitions(twofacets_core PRIVATE TWOFACETS_DEFAULT_SPEC_DIR="${PROJECT_SOURCE_DIR}/spec")
 target_link_libraries(twofacets_core
   PUBLIC twofacets::pcg toml11::toml11 Boost::headers
-  PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads twofacets::warnings)
+  PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads Eigen3::Eigen twofacets::warnings)
 
 add_executable(twofacets cli/main.cpp cli/run_command.cpp cli/maze_command.cpp)
 target_sources(twofacets PRIVATE cli/calibrate_command.cpp)
@@ -46,6 +48,7 @@ target_sources(twofacets PRIVATE cli/cross_command.cpp)  # issue 14 item 3
 target_sources(twofacets PRIVATE cli/sensitivity_command.cpp cli/robustness_command.cpp cli/mazes_command.cpp)
 target_sources(twofacets PRIVATE cli/tex_command.cpp cli/verify_command.cpp)
 target_sources(twofacets PRIVATE cli/mechanism_command.cpp)
+target_sources(twofacets PRIVATE cli/stochastic_command.cpp)  # issue 15 item 1
 target_sources(twofacets PRIVATE cli/textbook_command.cpp)  # issue 14 item 4
 target_sources(twofacets PRIVATE cli/common_flags.cpp)  # the flags several commands share
 target_link_libraries(twofacets PRIVATE twofacets::core CLI11::CLI11 twofacets::warnings)

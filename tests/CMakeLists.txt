@@ -13,7 +13,7 @@ endfunction()
 
 twofacets_area_tests(core unit rng seal staged_files)
 twofacets_area_tests(maze unit maze optimal constraints generate)
-twofacets_area_tests(env unit environment)
+twofacets_area_tests(env unit environment slip)  # slip: E3 and M3a (issue 15 item 1)
 # boltzmann_screen: the screened Boltzmann choice never returns an action the literal code
 # would not (spec B1); reference_runner: the optimised runner and the literal reading of
 # src/run/reference_runner.cpp agree bit for bit (docs/performance.md).
@@ -28,6 +28,8 @@ twofacets_area_tests(run unit runner sweep output golden reference_runner)
 twofacets_area_tests(study unit study mechanism_probe mechanism cross)
 twofacets_area_tests(report unit discussion)  # the Discussion's facets (tex/discussion.hpp)
 target_compile_definitions(mechanism_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
+twofacets_area_tests(study unit stochastic)  # Y5 (issue 15 item 1)
+target_compile_definitions(stochastic_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
 foreach(suite IN ITEMS seal staged_files output study)
   target_link_libraries(${suite}_test PRIVATE nlohmann_json::nlohmann_json)  # sealed manifests
 endforeach()
@@ -78,11 +80,15 @@ twofacets_script_test(stats_cli_test unit 120 cli/stats_cli_test.sh $<TARGET_FIL
 twofacets_script_test(textbook_claims_test unit 300 claims/textbook_claims_test.sh $<TARGET_FILE:twofacets> ${spec})
 # `run` under the time-step budget (issue 14, P5, O9): steps.csv, its seal and manifest record, refusals.
 twofacets_script_test(textbook_cli_test unit 120 cli/textbook_cli_test.sh $<TARGET_FILE:twofacets> ${spec})
+# E3 at p = 0: the results of the commit before the slip existed, bit for bit (issue 15 item 1).
+twofacets_script_test(slip_cli_test unit 300 cli/slip_cli_test.sh $<TARGET_FILE:twofacets> ${spec} ${data})
 # sweep, merge, shards, resumption; the studies end to end; intermediate files that cannot be
 # silently wrong (spec/algorithms.md O3-O8).
 twofacets_script_test(reproduce_sweep_test reproduce 300 reproduce/sweep_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 twofacets_script_test(reproduce_studies_cli_test reproduce 300 reproduce/studies_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 twofacets_script_test(reproduce_mechanism_cli_test reproduce 300 reproduce/mechanism_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
+# The stochastic mazes (issue 15 item 1): the study on a small plan, alarms recomputed from runs, refusals.
+twofacets_script_test(reproduce_stochastic_test reproduce 300 reproduce/stochastic_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 # The textbook's figures (issue 14 item 4): textbook-plan, textbook-curves, textbook-tex on runs of
 # 5 seeds, the curves recomputed from steps.csv, refusals.
 twofacets_script_test(reproduce_textbook_test reproduce 300 reproduce/textbook_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})

@@ -22,6 +22,7 @@ Action addCurves(CLI::App& app);
 Action addSensitivity(CLI::App& app, const std::vector<std::string>& argv);
 Action addRobustness(CLI::App& app, const std::vector<std::string>& argv);
 Action addMechanism(CLI::App& app, const std::vector<std::string>& argv);  // issue 13 item 3
+Action addStochastic(CLI::App& app, const std::vector<std::string>& argv);  // issue 15 item 1
 struct MazeGenerate {
   CLI::App* command;
   Action action;

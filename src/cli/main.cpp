@@ -53,6 +53,7 @@ int dispatch(int argc, char** argv) {
   cli::Action sensitivity = cli::addSensitivity(app, args);
   cli::Action robustness = cli::addRobustness(app, args);
   cli::Action mechanism = cli::addMechanism(app, args);
+  cli::Action stochastic = cli::addStochastic(app, args);
   cli::Action crossAction = cli::addCross(app);
   cli::Action textbookPlan = cli::addTextbookPlan(app);
   cli::Action textbookCurves = cli::addTextbookCurves(app);
@@ -84,6 +85,7 @@ int dispatch(int argc, char** argv) {
   if (app.got_subcommand("sensitivity")) return sensitivity();
   if (app.got_subcommand("robustness")) return robustness();
   if (app.got_subcommand("mechanism")) return mechanism();
+  if (app.got_subcommand("stochastic")) return stochastic();
   if (app.got_subcommand("cross")) return crossAction();
   if (app.got_subcommand("textbook-plan")) return textbookPlan();
   if (app.got_subcommand("textbook-curves")) return textbookCurves();

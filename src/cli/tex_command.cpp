@@ -19,6 +19,7 @@
 #include "tex/findings.hpp"
 #include "tex/latex.hpp"
 #include "tex/mechanism.hpp"
+#include "tex/stochastic.hpp"
 #include "tex/provenance.hpp"
 #include "tex/register_table.hpp"
 #include "tex/studies.hpp"
@@ -91,6 +92,10 @@ Action addTex(CLI::App& app) {
   mech->add_option("--study", o->study, "Output folder of `twofacets mechanism`")->required();
   outOption(mech);
 
+  auto* slip = cmd->add_subcommand("stochastic", "stochastic.tex, stochastic-verdicts.tex, stochastic-alarms.tex");
+  slip->add_option("--study", o->study, "Output folder of `twofacets stochastic`")->required();
+  outOption(slip);
+
   auto* disc = cmd->add_subcommand("discussion", "discussion.tex, discussion-table.tex: the claims by facet of the thesis");
   disc->add_option("--facets", o->facets, "Facets file (report/facets.toml)")->required();
   disc->add_option("--verdicts", o->verdicts, "Verdicts CSV written by `twofacets claims`")->required();
@@ -160,6 +165,13 @@ Action addTex(CLI::App& app) {
       for (const char* table : {"/grid.csv", "/pairs.csv"}) inputs.add("table_sha256", sha256File(o->study + table));
       files["fig/mechanism.csv"] = sealCsv(t.heatmap, inputs.hex());
       files["fig/mechanism-panels.gp"] = t.panels;
+    } else if (slip->parsed()) {
+      const auto t = tex::stochasticTex(tex::readCsvTable(o->study + "/table.csv"),
+                                        tex::readCsvTable(o->study + "/verdicts.csv"),
+                                        tex::readCsvTable(o->study + "/alarms.csv"));
+      files["stochastic.tex"] = withHeader("Stochastic mazes", o->study, t.defs);
+      files["stochastic-verdicts.tex"] = withHeader("Rows: verdicts at each slip", o->study + "/verdicts.csv", t.verdicts);
+      files["stochastic-alarms.tex"] = withHeader("Rows: false alarms", o->study + "/alarms.csv", t.alarms);
     } else if (rob->parsed()) {
       files["robustness.tex"] =
           withHeader("Robustness study", o->study, tex::robustnessTex(tex::readCsvTable(o->study + "/shares.csv")));

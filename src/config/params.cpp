@@ -162,6 +162,12 @@ ScenarioParams scenarioFromSettings(const std::string& name, const Settings& s) 
   p.changeAfterSteps = c.integer("budget.change_after", 0, 1000000000);
   if (p.timeBudget() && p.changeAfterSteps > p.budgetSteps)
     s.reject("budget.change_after", "must be at most budget.steps (" + std::to_string(p.budgetSteps) + ")");
+  p.slip = c.number("dynamics.slip", 0, 1, false, false);  // E3
+  p.slipValues = c.choice<SlipValues>("metrics.slip_values", [](std::string_view v) {  // A21
+    if (v == "slippery") return SlipValues::Slippery;
+    if (v == "deterministic") return SlipValues::Deterministic;
+    throw std::invalid_argument("expected slippery or deterministic");
+  });
   return p;
 }
 

@@ -58,6 +58,9 @@ struct AgentParams {
   PlanningParams planning;
 };
 
+// A21 (spec/ambiguities.md): the V* of P3's estimation error when the maze slips (E3).
+enum class SlipValues { Slippery, Deterministic };
+
 struct ScenarioParams {
   std::string name;
   std::string mazeBefore;  // file paths
@@ -75,6 +78,11 @@ struct ScenarioParams {
   long long budgetSteps = 0;
   long long changeAfterSteps = 0;
   bool timeBudget() const { return budgetSteps > 0; }
+  // E3: the probability that a move is replaced by a uniformly drawn one (0: the paper's
+  // deterministic mazes), and A21: which V* the estimation error of a slippery maze is measured
+  // against (its own, or the deterministic maze's).
+  double slip = 0;
+  SlipValues slipValues = SlipValues::Slippery;
 };
 
 // Whether the run needs the literal composition (run/reference_runner.hpp): a piece the fast

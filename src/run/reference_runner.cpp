@@ -6,6 +6,7 @@
 #include <span>
 
 #include "detect/statistics.hpp"
+#include "env/slip.hpp"
 #include "explore/boltzmann.hpp"
 #include "explore/epsilon_greedy.hpp"
 #include "learn/dyna_model.hpp"
@@ -82,7 +83,7 @@ std::vector<EpochRecord> runSeedReference(const Scenario& scenario, const AgentP
   const auto& sp = scenario.params;
   const int states = scenario.phases.front().env.states();
   std::vector<std::vector<double>> vstar;
-  for (const auto& ph : scenario.phases) vstar.push_back(optimalValues(ph.env.maze(), sp.rewards, agent.gamma));
+  for (const auto& ph : scenario.phases) vstar.push_back(phaseOptimalValues(ph, sp, agent.gamma));  // M3, M3a
   QTable q = initialQ(states, agent.qInit, rng);                                   // L1
   RecencyTable recency(states, agent.recency.scope, agent.recency.decay);          // R = 0
   LiteralDetector detector(q, agent.detector);                                      // empty buffers
@@ -119,7 +120,8 @@ std::vector<EpochRecord> runSeedReference(const Scenario& scenario, const AgentP
       if (agent.recency.enabled) recency.choose(s, a);                                     // 3, X2
       t = nextTemperature(t, sched);                                                       // 4, B2
       steps += 1;                                                                          // 5
-      const Transition tr = literalStep(maze, s, a);                                       // 6, E2
+      const int moved = slipAction(a, sp.slip, rng);                                      // 6, E3
+      const Transition tr = literalStep(maze, s, moved);                                   // 6, E2
       const double target = stepTarget(q, s, tr, sp.rewards, agent.gamma);                // 7, L2
       const double before = q.at(s, a);                                                    // 8
       const bool testNow = agent.detector.when == DetectWhen::Always || atFloor(t, sched); // 9

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "maze/slip_values.hpp"
 #include "run/reference_runner.hpp"
 #include "run/seed_loop.hpp"
 
@@ -42,6 +43,12 @@ Scenario buildScenario(const ScenarioParams& p) {
                        p.mazeBefore);
   }
   return s;
+}
+
+std::vector<double> phaseOptimalValues(const MazePhase& phase, const ScenarioParams& p, double gamma) {
+  if (p.slip > 0 && p.slipValues == SlipValues::Slippery)
+    return slipperyOptimalValues(phase.env.maze(), p.rewards, gamma, p.slip);
+  return optimalValues(phase.env.maze(), p.rewards, gamma);
 }
 
 double estimationError(const QTable& q, const std::vector<PathCell>& path, const std::vector<double>& vstar) {

@@ -85,6 +85,10 @@ std::vector<EpochRecord> runSeed(const Scenario& scenario, const AgentParams& ag
 std::vector<EpochRecord> runSeedProbed(const Scenario& scenario, const AgentParams& agent, Rng rng,
                                        const ChoiceSink& probe);
 
+// M3, or M3a when the maze slips (E3) and A21 reads "slippery": the V* that P3 measures the
+// estimation error of a phase's epochs against.
+std::vector<double> phaseOptimalValues(const MazePhase& phase, const ScenarioParams& p, double gamma);
+
 // P3: sum over the optimal-path cells of weight * |V*(s) - max_a Q(s, a)|.
 double estimationError(const QTable& q, const std::vector<PathCell>& path, const std::vector<double>& vstar);
 

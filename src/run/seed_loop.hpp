@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "detect/detector.hpp"
+#include "env/slip.hpp"
 #include "explore/boltzmann.hpp"
 #include "explore/boltzmann_screen.hpp"
 #include "explore/recency.hpp"
@@ -53,6 +54,7 @@ struct StepState {
   double t;        // B2
   double rate;     // L4
   double uNext;    // R2: the next step's uniform, drawn one step ahead
+  double slip;     // E3's p (0: the maze does not slip and nothing is drawn for it)
   double qAbsMax;  // the largest |Q| in the table so far (screening ahead)
   double bonusBound;  // |w| (max d + 2 cap) for this epoch (screening ahead)
   const MazePhase* phase;
@@ -81,7 +83,7 @@ class SeedLoop {
         q_(initialQ(scenario.phases.front().env.states(), agent.qInit, rng_)),  // L1
         memo_(kUseRecency ? 0 : scenario.phases.front().env.states()),
         ahead_(kAhead ? scenario.phases.front().env.states() : 0) {
-    for (const auto& ph : scenario.phases) vstar_.push_back(optimalValues(ph.env.maze(), sp_.rewards, agent.gamma));
+    for (const auto& ph : scenario.phases) vstar_.push_back(phaseOptimalValues(ph, sp_, agent.gamma));  // M3, M3a
     const int states = scenario.phases.front().env.states();
     if constexpr (kUseRecency) recency_.emplace(states, agent.recency.scope, agent.recency.decay);
     if constexpr (kUseDetector) detector_.emplace(q_.q.size(), agent.detector);
@@ -97,6 +99,7 @@ class SeedLoop {
     h.gamma = agent_.gamma;
     h.weight = agent_.recency.weight;
     h.testAlways = agent_.detector.when == DetectWhen::Always;
+    h.slip = sp_.slip;
     h.epoch = 1;
     h.t = sched_.t0;
     h.rate = agent_.rate.initial;
@@ -119,9 +122,12 @@ class SeedLoop {
     double t = h.t;
     // R2: this step's uniform was drawn during the previous step and the next one is drawn
     // now, ahead of the choice it feeds: the same draws in the same order (the run's last draw
-    // is never used), ready when a mispredicted choice is replayed.
+    // is never used), ready when a mispredicted choice is replayed. In a slippery maze E3's
+    // draws come between this step's choice and the next one's, so the next uniform is drawn
+    // after them (below).
     const double uniform = h.uNext;
-    h.uNext = uniform01(h.rng);
+    const bool slippery = h.slip > 0;
+    if (!slippery) h.uNext = uniform01(h.rng);
     double* const qv = q_.q.data();
     const double weight = h.weight;
     const double* row = qv + QTable::pair(s, 0);
@@ -184,7 +190,12 @@ class SeedLoop {
     t = nextTemperature(t, h.sched);  // B2
     ++h.steps;
     // E2, L2-L3: Fig. 7 step 8.
-    const Transition tr = h.phase->env.step(s, a);                             // E2
+    int moved = a;
+    if (slippery) [[unlikely]] {
+      moved = slipAction(a, h.slip, h.rng);  // E3
+      h.uNext = uniform01(h.rng);
+    }
+    const Transition tr = h.phase->env.step(s, moved);                         // E2
     const double target = stepTargetFast(qv, tr, h.rewards, h.gamma);  // L2
     double& qa = qv[QTable::pair(s, a)];
     const double before = qa;

@@ -12,47 +12,6 @@
 #include "study/toml_fields.hpp"
 
 namespace twofacets::study {
-namespace {
-
-std::string shortest(double x) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
-
-// A non-empty array of numbers, each in (low, high] (lowOpen) or (low, high), strictly increasing.
-std::vector<GridValue> axis(const TomlTable& t, const std::string& key, double low, double high, bool highClosed,
-                            const std::string& range) {
-  const auto& v = t.get(key);
-  if (!v.is_array() || v.as_array().empty()) t.fail(v, "key '" + key + "' must be a non-empty array of numbers");
-  std::vector<GridValue> out;
-  for (const auto& e : v.as_array()) {
-    double x = 0;
-    if (e.is_floating()) x = e.as_floating();
-    else if (e.is_integer()) x = static_cast<double>(e.as_integer());
-    else t.fail(e, "every value of '" + key + "' must be a number");
-    if (!std::isfinite(x) || !(x > low) || (highClosed ? x > high : x >= high))
-      t.fail(e, key + " " + shortest(x) + " is out of range: it must lie in " + range);
-    if (!out.empty() && !(x > out.back().value))
-      t.fail(e, "the values of '" + key + "' must be strictly increasing (" + shortest(x) + " after " + out.back().text + ")");
-    out.push_back({x, shortest(x)});
-  }
-  return out;
-}
-
-EpochRange window(const TomlTable& t, const std::string& key) {
-  const auto& v = t.get(key);
-  try {
-    const SeedRange r = parseSeedRange(t.text(key), key);
-    if (r.first < 1 || r.last > 1'000'000) t.fail(v, key + " must be epochs A-B with 1 <= A <= B <= 1000000");
-    return {static_cast<int>(r.first), static_cast<int>(r.last)};
-  } catch (const InputError& e) {
-    if (std::string(e.what()).rfind(tomlWhere(v, t.file), 0) == 0) throw;
-    t.fail(v, e.what());
-  }
-}
-
-}  // namespace
 
 std::string gridPointId(const GridValue& floor, const GridValue& gamma) { return "f" + floor.text + "-g" + gamma.text; }
 
@@ -81,8 +40,8 @@ MechanismPlan loadMechanismPlan(const std::string& path, const StudyContext& ctx
   const TomlTable g{t.get("grid"), path, "[grid]"};
   if (!g.value.is_table()) g.fail(g.value, "grid must be a table: [grid] floor = [...], gamma = [...], floor_agents = [...]");
   g.allowOnly({"floor", "gamma", "floor_agents"});
-  plan.floors = axis(g, "floor", 0.0, 9.0, true, "(0, 9] (above 0; at most T0 = 9)");
-  plan.gammas = axis(g, "gamma", 0.0, 1.0, false, "(0, 1)");
+  plan.floors = numberAxis(g, "floor", 0.0, 9.0, false, true, "(0, 9] (above 0; at most T0 = 9)");
+  plan.gammas = numberAxis(g, "gamma", 0.0, 1.0, false, false, "(0, 1)");
   std::set<std::string> seen;
   const auto pairs = ctx.plan.pairs();
   for (const auto& [name, at] : g.texts("floor_agents", false)) {
@@ -96,8 +55,8 @@ MechanismPlan loadMechanismPlan(const std::string& path, const StudyContext& ctx
   const TomlTable p{t.get("probe"), path, "[probe]"};
   if (!p.value.is_table()) p.fail(p.value, "probe must be a table: [probe] pre = \"A-B\", post = \"A-B\"");
   p.allowOnly({"pre", "post", "seeds"});
-  plan.pre = window(p, "pre");
-  plan.post = window(p, "post");
+  plan.pre = epochWindow(p, "pre");
+  plan.post = epochWindow(p, "post");
   plan.probeSeeds = static_cast<std::uint64_t>(p.integer("seeds", 1, static_cast<std::int64_t>(kMaxSeeds)));
 
   const TomlTable c{t.get("claims"), path, "[claims]"};

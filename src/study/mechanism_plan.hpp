@@ -7,18 +7,9 @@
 
 #include "claims/claim.hpp"
 #include "study/point.hpp"
+#include "study/toml_fields.hpp"
 
 namespace twofacets::study {
-
-// An axis value with the text it is set with (--set key=text) and named by (point ids).
-struct GridValue {
-  double value = 0;
-  std::string text;  // the shortest decimal that reads back as `value`
-};
-
-struct EpochRange {
-  int first = 1, last = 1;  // inclusive
-};
 
 struct MechanismPlan {
   std::string file, sha256;

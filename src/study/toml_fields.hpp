@@ -33,6 +33,23 @@ struct TomlTable {
   std::vector<const toml::value*> tables(const std::string& key) const;
 };
 
+// An axis value with the text it is set with (--set key=text) and named by (point ids).
+struct GridValue {
+  double value = 0;
+  std::string text;  // the shortest decimal that reads back as `value`
+};
+
+struct EpochRange {
+  int first = 1, last = 1;  // inclusive
+};
+
+// A non-empty array of numbers, strictly increasing, each in the range from low to high (each
+// end open or closed; `range` names it for messages: "(0, 1)").
+std::vector<GridValue> numberAxis(const TomlTable& t, const std::string& key, double low, double high, bool lowClosed,
+                                  bool highClosed, const std::string& range);
+// Epochs "A-B", 1 <= A <= B <= 1000000.
+EpochRange epochWindow(const TomlTable& t, const std::string& key);
+
 // Letters, digits, '.', '_', '-' only, not starting with '.': safe as a folder name.
 bool isFileNameSafe(const std::string& id);
 

@@ -174,6 +174,20 @@ TEST(Params, ChoiceValues) {
             TemperatureReset::Episode);
 }
 
+// E3, A21: the slip is a probability; the reading of V* one of two words.
+TEST(Params, SlipAndItsValues) {
+  EXPECT_EQ(resolve("S1", "dae", {}).scenario.slip, 0.0);
+  EXPECT_EQ(resolve("S1", "dae", {"dynamics.slip=0.1"}).scenario.slip, 0.1);
+  EXPECT_EQ(resolve("S1", "dae", {"dynamics.slip=1"}).scenario.slip, 1.0);
+  EXPECT_THAT(resolveError({"dynamics.slip=1.5"}), HasSubstr("dynamics.slip = 1.5: must be in [0, 1]"));
+  EXPECT_THAT(resolveError({"dynamics.slip=-0.1"}), HasSubstr("must be in [0, 1]"));
+  EXPECT_THAT(resolveError({"dynamics.slip=nan"}), HasSubstr("dynamics.slip"));
+  EXPECT_THAT(resolveError({"dynamics.slip=x"}), HasSubstr("dynamics.slip"));
+  EXPECT_EQ(resolve("S1", "dae", {}).scenario.slipValues, SlipValues::Slippery);
+  EXPECT_EQ(resolve("S1", "dae", {"metrics.slip_values=deterministic"}).scenario.slipValues, SlipValues::Deterministic);
+  EXPECT_THAT(resolveError({"metrics.slip_values=both"}), HasSubstr("expected slippery or deterministic"));
+}
+
 TEST(Params, UnknownPresetListsTheKnownOnes) {
   EXPECT_EQ(resolveError({}, "nope"),
             "--agent: unknown agent preset 'nope' (known: action_bonus, dae, dynaq, dynaq_plus, egreedy_q, q_tmin0.05, q_tmin1.5, q_tmin2, rbdae, rbe)");

@@ -141,6 +141,15 @@ const std::vector<RandomCase> kRandomCases{
     {"S1", "rbdae", {"detector.clear=all"}, 15},
     {"S2", "rbdae", {"detector.when=always"}, 15},
     {"S1", "rbdae", {"detector.test=as-printed", "recency.scope=state", "temperature.reset=episode"}, 15},
+    // E3: the slippery maze, whose draws the fast loop must place where the reference does.
+    {"S1", "q_tmin0.05", {"dynamics.slip=0.1"}, 4},
+    {"S2", "q_tmin2", {"dynamics.slip=0.2"}, 10},
+    {"S1", "rbe", {"dynamics.slip=0.05"}, 15},
+    {"S2", "rbe", {"dynamics.slip=0.2", "recency.scope=state"}, 10},
+    {"S1", "dae", {"dynamics.slip=0.1"}, 15},
+    {"S2", "dae", {"dynamics.slip=0.05", "detector.test=as-printed"}, 10},
+    {"S1", "rbdae", {"dynamics.slip=0.2"}, 15},
+    {"S2", "rbdae", {"dynamics.slip=1", "metrics.slip_values=deterministic"}, 5},
 };
 
 TEST(RandomSeeds, HundredsOfSeedsAcrossPresetsAndReadingsMatchTheReference) {

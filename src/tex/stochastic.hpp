@@ -1,0 +1,21 @@
+#pragma once
+// The stochastic study (twofacets stochastic, issue 15 item 1) as report text: macros, a
+// generated paragraph, the verdicts at every slip and the false-alarm table, every number from
+// the study's tables.
+#include <string>
+
+#include "tex/csv_table.hpp"
+
+namespace twofacets::tex {
+
+struct StochasticTex {
+  std::string defs;      // \tfdef{slip}{...}
+  std::string verdicts;  // rows: claim & verdict at each slip
+  std::string alarms;    // rows: slip & scenario & agent & alarm share & detections & steps & cost
+};
+
+// table.csv, verdicts.csv and alarms.csv of a stochastic study (src/study/stochastic.hpp). The
+// first point must be the deterministic maze (slip 0), the reference the text compares with.
+StochasticTex stochasticTex(const CsvTable& table, const CsvTable& verdicts, const CsvTable& alarms);
+
+}  // namespace twofacets::tex

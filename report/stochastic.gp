@@ -28,15 +28,15 @@ set xrange [0:200]
 set xtics 80
 set format y '$10^{%T}$'
 set style fill transparent solid 0.22 noborder
-set multiplot layout ns, np margins 0.08, 0.99, 0.1, 0.93 spacing 0.02, 0.06
+set multiplot layout ns, np margins 0.08, 0.99, 0.14, 0.93 spacing 0.02, 0.08
 do for [i=1:ns] {
   do for [j=1:np] {
     set title sprintf('%s, $p = %s$', word(scenarios, i), word(slips, j)) offset 0,-0.6
     if (j == 1) { set ylabel 'steps'; set format y '$10^{%T}$' } else { unset ylabel; set format y '' }
     if (i == ns) { set xlabel 'epoch'; set format x '%g' } else { unset xlabel; set format x '' }
-    if (i == 1 && j == np) { set key inside top right samplen 1.2 spacing 1.0 } else { unset key }
+    if (i == ns && j == 1) { set key inside top right samplen 1.2 spacing 1.0 } else { unset key }
     plot for [k=1:na] rows(i, j, k) using 1:3:4 with filledcurves ls k notitle, \
-         for [k=1:na] rows(i, j, k) using 1:2 with lines ls k title (i == 1 && j == np ? word(labels, k) : '')
+         for [k=1:na] rows(i, j, k) using 1:2 with lines ls k title (i == ns && j == 1 ? word(labels, k) : '')
   }
 }
 unset multiplot

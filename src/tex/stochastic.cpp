@@ -101,12 +101,23 @@ StochasticTex stochasticTex(const CsvTable& table, const CsvTable& verdicts, con
     std::vector<std::string> at;
     for (const auto& s : slips)
       if (bySlip.count(s) != 0) at.push_back(number(bySlip.at(s), 3) + " at $p = " + s + "$");
-    rates.push_back(escape(agent) + " " + joined(at));
+    rates.push_back("\\texttt{" + escape(agent) + "} " + joined(at));
   }
-  out.defs += define("slip", "alarm-paragraph",
-                     rates.empty() ? std::string("No detecting agent was run.")
-                                   : "The share of quiet epochs with a false alarm, in the worse of the two scenarios: " +
-                                         joined(rates) + ".");
+  // The cost at the largest slip, per agent and scenario: fewer steps than the twin is negative.
+  std::vector<std::string> costs;
+  for (std::size_t r = 0; r < alarms.rows.size(); ++r)
+    if (alarms.text(r, "slip") == slips.back())
+      costs.push_back("\\texttt{" + escape(alarms.text(r, "agent")) + "} in " + escape(alarms.text(r, "scenario")) + " " +
+                      interval(alarms, r, "cost", "cost_low", "cost_high", 1) + " against \\texttt{" +
+                      escape(alarms.text(r, "twin")) + "}");
+  std::string alarmText = rates.empty() ? std::string("No detecting agent was run.")
+                                   : "The share of quiet epochs with a false alarm, in the worse of the two scenarios: ";
+  for (std::size_t i = 0; i < rates.size(); ++i) alarmText += (i == 0 ? "" : "; ") + rates[i];
+  if (!rates.empty()) alarmText += ".";
+  if (!costs.empty())
+    alarmText += " What they cost at $p = " + slips.back() + "$, in steps per quiet epoch against the twin (negative: fewer steps): " +
+            joined(costs) + ".";
+  out.defs += define("slip", "alarm-paragraph", alarmText);
   return out;
 }
 

@@ -14,6 +14,7 @@ const std::vector<Target>& targets() {
       {"claims", fuzzClaims},
       {"sensitivity", fuzzSensitivity},
       {"robustness", fuzzRobustness},
+      {"stochastic", fuzzStochastic},
       {"csv", fuzzCsv},
       {"csv_table", fuzzCsvTable},
       {"epochs", fuzzEpochs},

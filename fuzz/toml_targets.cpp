@@ -14,6 +14,7 @@
 #include "run/plan.hpp"
 #include "study/robustness_plan.hpp"
 #include "study/sensitivity_plan.hpp"
+#include "study/stochastic_plan.hpp"
 
 namespace twofacets::fuzz {
 namespace {
@@ -29,6 +30,17 @@ const study::StudyContext& studyContext() {
     // The test plan's two pairs, not the figures' ten: every reading resolves every pair, and
     // with ten the real sensitivity.toml takes longer than the fuzzer's -timeout under ASan.
     c.plan = loadPlan(testDataDir() + "/plans/tiny.toml", c.specDir);
+    return c;
+  }();
+  return ctx;
+}
+
+// The stochastic plan names detecting agents and their twins: a small plan that runs both.
+const study::StudyContext& slipContext() {
+  static const study::StudyContext ctx = [] {
+    study::StudyContext c;
+    c.specDir = specDir();
+    c.plan = loadPlan(testDataDir() + "/plans/slip.toml", c.specDir);
     return c;
   }();
   return ctx;
@@ -126,6 +138,18 @@ int fuzzRobustness(const std::uint8_t* data, std::size_t size) {
   for (const auto& d : p->derivations)
     require(!d.claim.empty() && (d.maze == "M1" || d.maze == "M2" || d.maze == "M3"),
             "a derivation of no claim or maze");
+  return 0;
+}
+
+int fuzzStochastic(const std::uint8_t* data, std::size_t size) {
+  const std::string path = scratchFile("stochastic.toml", asText(data, size));
+  std::optional<study::StochasticPlan> p;
+  if (!accepts([&] { p = study::loadStochasticPlan(path, slipContext()); })) return 0;
+  require(!p->slips.empty() && !p->alarms.empty() && !p->figureAgents.empty(), "a stochastic plan without slips, alarms or agents");
+  for (std::size_t i = 0; i < p->slips.size(); ++i)
+    require(p->slips[i].value >= 0 && p->slips[i].value <= 1 && (i == 0 || p->slips[i].value > p->slips[i - 1].value),
+            "a slip outside [0, 1] or out of order");
+  require(p->quiet.first >= 1 && p->quiet.first <= p->quiet.last, "an empty quiet window");
   return 0;
 }
 

@@ -7,6 +7,12 @@
 //   naive/q, naive/rbe          the shared baseline, compiled in (see below);
 //   sweep/<scenario>/<agent>/threads:N   runSeeds over many seeds on N threads (wall time);
 //   figure4/S1/dae+rbe          the whole Figure 4 sweep: S1, dae and rbe, 1000 seeds each;
+//   scale/<N>/<agent>           runSeed of a preset (and of the composed loop's dynaq_plus and
+//                               action_bonus) on S1 of generated N x N triple 0 (G4-G6) with
+//                               the protocol scaled to N (Y6, reproduce/scale.toml), N = 7, 15,
+//                               31, 63, beside scale/<N>/naive_q and naive_rbe: the shared
+//                               baseline on the same maze and cap (bench/naive_loop.hpp), whose
+//                               RBE step is a pass over every pair (issue 15 item 4);
 //   textbook/blocking/<agent>   runSeed of a textbook learner on the blocking maze (3,000 time
 //                               steps a seed; dynaq_n50 is dynaq with 50 planning steps), for
 //                               bench/textbook-speed.sh's ratios (issue 14 item 5).
@@ -27,7 +33,15 @@
 #include <tuple>
 #include <vector>
 
+#include <filesystem>
+#include <unistd.h>
+
 #include "config/spec.hpp"
+#include "maze/generate.hpp"
+#include "naive_loop.hpp"
+#include "run/plan.hpp"
+#include "study/robustness.hpp"
+#include "study/scale_plan.hpp"
 #include "run/runner.hpp"
 #include "run/sweep.hpp"
 
@@ -201,7 +215,62 @@ void figure4(benchmark::State& state) {
   state.counters["threads"] = threads;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Issue 15 item 4: the cost of a step as the maze grows. Each side's triple 0 is generated and
+// written once to a temporary folder; the presets run S1 on it with the study's scaled protocol.
+struct ScaleMaze {
+  std::string dir;
+  Maze m1;
+  study::ScaledProtocol protocol;
+};
+const ScaleMaze& scaleMaze(int side) {
+  static std::map<int, ScaleMaze> cache;
+  auto it = cache.find(side);
+  if (it != cache.end()) return it->second;
+  static const std::string root =
+      (std::filesystem::temp_directory_path() / ("twofacets-bench-scale-" + std::to_string(getpid()))).string();
+  const Plan figures = loadPlan(TWOFACETS_FIGURES_PLAN, TWOFACETS_SPEC_DIR);
+  std::vector<std::pair<std::string, std::string>> after{{"S1", "M2"}, {"S2", "M3"}};
+  const auto plan = study::loadScalePlan(TWOFACETS_SCALE_PLAN, figures, after);
+  const auto generator = study::loadGeneratorSpec(TWOFACETS_SPEC_DIR);
+  const MazeTriple t = generateSizedTriple(side, generator.params, plan.generatorSeed, 0);
+  ScaleMaze sm{root + "/" + std::to_string(side), t.m1, study::scaledProtocol(plan.scaling, side)};
+  study::writeTriple(sm.dir, t, 0, plan.generatorSeed);
+  return cache.emplace(side, std::move(sm)).first->second;
+}
+std::vector<std::string> scaleSets(int side) {
+  const ScaleMaze& sm = scaleMaze(side);
+  return {"maze.before=" + sm.dir + "/M1.maze", "maze.after=" + sm.dir + "/M2.maze",
+          "epoch.cap=" + std::to_string(sm.protocol.cap), "epoch.count=" + std::to_string(sm.protocol.epochs),
+          "maze.change_epoch=" + std::to_string(sm.protocol.changeEpoch)};
+}
+void naiveOnMaze(benchmark::State& state, int side, bool rbe) {
+  const ScaleMaze& sm = scaleMaze(side);
+  const long budget = 2'000'000;  // a tenth of run-naive-loop's default: the 63x63 RBE pass is slow
+  long steps = 0;
+  for (auto _ : state) steps += naive::runOnMaze(sm.m1, rbe, budget, static_cast<long>(sm.protocol.cap));
+  state.SetItemsProcessed(steps);
+}
+void cleanScaleMazes() {
+  std::error_code ec;
+  std::filesystem::remove_all(std::filesystem::temp_directory_path() / ("twofacets-bench-scale-" + std::to_string(getpid())),
+                              ec);
+}
+
 void registerAll() {
+  for (const int side : {7, 15, 31, 63}) {
+    const std::string n = std::to_string(side);
+    for (const char* agent : {"q_tmin0.05", "q_tmin1.5", "rbe", "dae", "rbdae", "dynaq_plus", "action_bonus"})
+      benchmark::RegisterBenchmark(("scale/" + n + "/" + agent).c_str(),
+                                   [side, agent](benchmark::State& st) { presetBenchmark(st, "S1", agent, scaleSets(side)); })
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(0.5);
+    for (const bool rbe : {false, true})
+      benchmark::RegisterBenchmark(("scale/" + n + (rbe ? "/naive_rbe" : "/naive_q")).c_str(),
+                                   [side, rbe](benchmark::State& st) { naiveOnMaze(st, side, rbe); })
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(0.5);
+  }
   for (const char* sc : {"S1", "S2"})
     for (const char* agent : {"q_tmin0.05", "q_tmin1.5", "q_tmin2", "rbe", "dae", "rbdae"})
       benchmark::RegisterBenchmark((std::string("preset/") + sc + "/" + agent).c_str(),
@@ -261,5 +330,6 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  twofacets::cleanScaleMazes();
   return 0;
 }

@@ -53,3 +53,5 @@ target_sources(twofacets PRIVATE cli/textbook_command.cpp)  # issue 14 item 4
 target_sources(twofacets PRIVATE cli/common_flags.cpp)  # the flags several commands share
 target_link_libraries(twofacets PRIVATE twofacets::core CLI11::CLI11 twofacets::warnings)
 set_target_properties(twofacets PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_sources(twofacets_core PRIVATE study/scale_plan.cpp study/scale.cpp)  # the scale study (issue 15 item 3)
+target_sources(twofacets PRIVATE cli/scale_command.cpp)  # issue 15 item 3

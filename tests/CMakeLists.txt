@@ -96,3 +96,11 @@ twofacets_script_test(reproduce_integrity_test reproduce 300 reproduce/integrity
 # The report: Makefile.paper at a small seed count into temporary folders with this build's
 # binary, the PDF checked with pdftotext. Needs the report profile of scripts/install-deps.sh.
 twofacets_script_test(report_pdf_test report 900 report/report_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+
+# Issue 15 items 3-4 (the scale study): the N x N generator (G4-G6), the scaled protocol, the
+# per-run measures and bands (Y6), the plan's refusals; the study end to end and the command
+# line's refusals on its small set (label reproduce).
+twofacets_area_tests(maze unit scale_generate)
+twofacets_area_tests(study unit scale)
+target_compile_definitions(scale_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
+twofacets_script_test(reproduce_scale_test reproduce 600 reproduce/scale_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})

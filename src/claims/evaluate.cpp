@@ -148,6 +148,28 @@ ClaimResult evaluateClaim(const Claim& claim, std::vector<GroupSummary> groups, 
   return r;
 }
 
+void adjustWithinFamilies(std::vector<ClaimResult>& results, const Family& family) {
+  // Holm within each family, in the order of its claims.
+  std::vector<std::string> families;
+  for (const auto& r : results)
+    if (std::find(families.begin(), families.end(), r.claim.family) == families.end()) families.push_back(r.claim.family);
+  for (const auto& name : families) {
+    std::vector<std::size_t> members;
+    std::vector<double> p;
+    for (std::size_t i = 0; i < results.size(); ++i)
+      if (results[i].claim.family == name) {
+        members.push_back(i);
+        p.push_back(results[i].test.p);
+      }
+    const auto adjusted = stats::holmAdjust(p);
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      auto& r = results[members[k]];
+      r.pAdjusted = adjusted[k];
+      r.verdict = decideVerdict(r.pAdjusted, family.alpha, r.ci, r.claim.minEffect, r.claim.direction);
+    }
+  }
+}
+
 const char* informativeText(const ClaimResult& r) {
   if (r.verdict == Verdict::reproduced) return "n/a";
   if (std::isnan(r.power.mde)) return "not computed";
@@ -175,25 +197,7 @@ Evaluation evaluateClaims(const ClaimsFile& file, TableCache& cache, const Evalu
     ev.results[i] = evaluateClaim(file.claims[i], std::move(groups[i]), file.family, options);
   });
 
-  // Holm within each family, in the file's order of its claims.
-  std::vector<std::string> families;
-  for (const auto& r : ev.results)
-    if (std::find(families.begin(), families.end(), r.claim.family) == families.end()) families.push_back(r.claim.family);
-  for (const auto& family : families) {
-    std::vector<std::size_t> members;
-    std::vector<double> p;
-    for (std::size_t i = 0; i < ev.results.size(); ++i)
-      if (ev.results[i].claim.family == family) {
-        members.push_back(i);
-        p.push_back(ev.results[i].test.p);
-      }
-    const auto adjusted = stats::holmAdjust(p);
-    for (std::size_t k = 0; k < members.size(); ++k) {
-      auto& r = ev.results[members[k]];
-      r.pAdjusted = adjusted[k];
-      r.verdict = decideVerdict(r.pAdjusted, file.family.alpha, r.ci, r.claim.minEffect, r.claim.direction);
-    }
-  }
+  adjustWithinFamilies(ev.results, file.family);
   return ev;
 }
 

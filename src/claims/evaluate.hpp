@@ -91,6 +91,11 @@ Evaluation evaluateClaims(const ClaimsFile& file, const std::string& resultsDir,
 // The same on tables already in (or still to be read into) `cache`; results_dir is cache.dir().
 Evaluation evaluateClaims(const ClaimsFile& file, TableCache& cache, const EvaluateOptions& options);
 
+// The family step: Holm's adjustment of the unadjusted p-values within each Claim::family (in
+// the results' order) and the verdicts from the adjusted values. evaluateClaims ends with it;
+// a study that builds its claims' groups itself (src/study/scale) calls it the same way.
+void adjustWithinFamilies(std::vector<ClaimResult>& results, const Family& family);
+
 // One claim without the family step (pAdjusted = p, verdict from it); used by evaluateClaims.
 ClaimResult evaluateClaim(const Claim& claim, std::vector<GroupSummary> groups, const Family& family,
                           const EvaluateOptions& options);

@@ -38,6 +38,9 @@ Action addCross(CLI::App& app);  // issue 14: the paper's claims with the textbo
 Action addTex(CLI::App& app);
 // `verify`: the seals of results files and folders (verify_command.cpp).
 Action addVerify(CLI::App& app);
+// The scale study and its LaTeX (scale_command.cpp; issue 15 item 3).
+Action addScale(CLI::App& app, const std::vector<std::string>& argv);
+Action addScaleTex(CLI::App& app);
 // The flags several commands share are in common_flags.hpp.
 
 }  // namespace twofacets::cli

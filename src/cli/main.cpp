@@ -60,6 +60,8 @@ int dispatch(int argc, char** argv) {
   cli::Action textbookTex = cli::addTextbookTex(app);
   cli::Action texAction = cli::addTex(app);
   cli::Action verifyAction = cli::addVerify(app);
+  cli::Action scale = cli::addScale(app, args);
+  cli::Action scaleTex = cli::addScaleTex(app);
   cli::refuseEmptyValues(app);
   try {
     app.parse(argc, argv);
@@ -92,6 +94,8 @@ int dispatch(int argc, char** argv) {
   if (app.got_subcommand("textbook-tex")) return textbookTex();
   if (app.got_subcommand("tex")) return texAction();
   if (app.got_subcommand("verify")) return verifyAction();
+  if (app.got_subcommand("scale")) return scale();
+  if (app.got_subcommand("scale-tex")) return scaleTex();
   return 2;
 }
 

@@ -13,22 +13,37 @@ MazeGenerate addMazeGenerate(CLI::App* maze) {
   struct Flags {
     std::int64_t count = 0;
     std::uint64_t seed = 0;
+    std::int64_t size = 0;
     std::string out, spec;
   };
   auto f = std::make_shared<Flags>();
   auto* cmd = maze->add_subcommand("generate", "Write N generated (M1, M2, M3) triples as OUT/<k>/{M1,M2,M3}.maze");
   addNumberOption(cmd, "--count", f->count, "Number of triples")->required();
   addNumberOption(cmd, "--seed", f->seed, "Generator seed; triple k depends only on it and k")->required();
+  const CLI::Option* sizeFlag = addNumberOption(
+      cmd, "--size", f->size, "Side N of an N x N frame (G4: odd, 7-63; default: the frame of generator.toml)");
   cmd->add_option("--out", f->out, "Output folder")->required();
   addSpecFlag(cmd, f->spec, "Spec folder holding mazes/generator.toml (default: $TWOFACETS_SPEC_DIR or spec/)");
-  return {cmd, [f]() -> int {
+  return {cmd, [f, sizeFlag]() -> int {
             if (f->count < 1) throw InputError("--count " + std::to_string(f->count) + ": must be >= 1");
+            const bool sized = sizeFlag->count() > 0;
+            if (sized) (void)squareFrame(f->size, "--size");  // G4: a bad side is refused before anything is drawn
+            const int side = static_cast<int>(f->size);
             const auto g = study::loadGeneratorSpec(specDir(f->spec));
+            // Every triple is drawn and checked (G6) before the first file is written.
+            std::vector<MazeTriple> triples;
             for (std::int64_t k = 0; k < f->count; ++k) {
-              Rng rng = tripleStream(f->seed, static_cast<std::uint64_t>(k));
-              const MazeTriple t = generateTriple(g.frame, g.params, rng);
-              study::writeTriple(f->out + "/" + std::to_string(k), t, static_cast<std::uint64_t>(k), f->seed);
+              const auto index = static_cast<std::uint64_t>(k);
+              if (sized) {
+                triples.push_back(generateSizedTriple(side, g.params, f->seed, index));
+              } else {
+                Rng rng = tripleStream(f->seed, index);
+                triples.push_back(generateTriple(g.frame, g.params, rng));
+                requireGeneratorRules(g.frame, triples.back(), "generated triple " + std::to_string(k));
+              }
             }
+            for (std::size_t k = 0; k < triples.size(); ++k)
+              study::writeTriple(f->out + "/" + std::to_string(k), triples[k], k, f->seed);
             std::fprintf(stderr, "maze generate: %lld triples in %s (generator %s)\n", static_cast<long long>(f->count),
                          f->out.c_str(), g.file.c_str());
             return 0;

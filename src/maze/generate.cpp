@@ -60,6 +60,39 @@ Rng tripleStream(std::uint64_t generatorSeed, std::uint64_t k) {
   return makeStream(generatorSeed, "maze-generate", "triple", k);
 }
 
+Maze squareFrame(std::int64_t side, const std::string& what) {
+  if (side < kMinFrameSide || side > kMaxFrameSide || side % 2 == 0)
+    throw InputError(what + ": maze side " + std::to_string(side) + " must be odd, from " +
+                     std::to_string(kMinFrameSide) + " to " + std::to_string(kMaxFrameSide));
+  const int n = static_cast<int>(side);
+  Maze m;
+  m.rows = n;
+  m.cols = n;
+  m.cells.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), Cell::Free);
+  m.start = (n - 1) * n + n / 2;
+  m.goal = n - 1;
+  return m;
+}
+
+Rng sizedTripleStream(std::uint64_t generatorSeed, int side, std::uint64_t k) {
+  if (side == kMinFrameSide) return tripleStream(generatorSeed, k);
+  const std::string name = "triple-" + std::to_string(side) + "x" + std::to_string(side);
+  return makeStream(generatorSeed, "maze-generate", name, k);
+}
+
+void requireGeneratorRules(const Maze& frame, const MazeTriple& t, const std::string& what) {
+  const auto v = generatorRuleViolations(frame, t);
+  if (!v.empty()) throw InputError(what + ": " + v.front());
+}
+
+MazeTriple generateSizedTriple(int side, const GeneratorParams& params, std::uint64_t generatorSeed, std::uint64_t k) {
+  const Maze frame = squareFrame(side, "--size");
+  Rng rng = sizedTripleStream(generatorSeed, side, k);
+  MazeTriple t = generateTriple(frame, params, rng);
+  requireGeneratorRules(frame, t, "generated triple " + std::to_string(k) + " of side " + std::to_string(side));
+  return t;
+}
+
 std::vector<int> survivingShortestPathCells(const Maze& m, const Maze& other) {
   const int length = shortestPathLength(m);
   if (length == kUnreachable) return {};

@@ -36,6 +36,24 @@ Rng tripleStream(std::uint64_t generatorSeed, std::uint64_t k);
 // shortens the path. Implies checkS1(m1, m2) and checkS2(m1, m3) are empty.
 std::vector<std::string> generatorRuleViolations(const Maze& frame, const MazeTriple& t);
 
+// G4: the N x N frame of the scale study: start (N-1, N/2), goal (0, N-1), every cell free,
+// so that N = 7 is our reconstruction's frame (M1.maze). N must be odd, 7 <= N <= 63 (M1's
+// largest side); otherwise an InputError naming `what` (a flag or file:line:col).
+inline constexpr int kMinFrameSide = 7;
+inline constexpr int kMaxFrameSide = 63;
+Maze squareFrame(std::int64_t side, const std::string& what);
+
+// G5: the stream of triple k of side N: tripleStream(S, k) at N = 7 (the triples of the
+// robustness study and of `maze generate` without --size), else makeStream(S, "maze-generate",
+// "triple-NxN", k), so a triple depends only on (S, N, k).
+Rng sizedTripleStream(std::uint64_t generatorSeed, int side, std::uint64_t k);
+
+// G6: triple k of side N drawn by G1-G3 on squareFrame(N), then checked: a triple that breaks
+// a rule of G1-G3 (generatorRuleViolations, which implies checkS1 and checkS2) is an InputError
+// naming the rule; the caller writes nothing.
+MazeTriple generateSizedTriple(int side, const GeneratorParams& params, std::uint64_t generatorSeed, std::uint64_t k);
+void requireGeneratorRules(const Maze& frame, const MazeTriple& t, const std::string& what);
+
 // Cells (neither start nor goal) on some shortest path of `m` that is open in `other`
 // (free in both), ascending.
 std::vector<int> survivingShortestPathCells(const Maze& m, const Maze& other);

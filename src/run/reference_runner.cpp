@@ -63,7 +63,7 @@ class LiteralDetector {
 // K2-K3: n planning updates from the model, at the current rate (L4 does not advance), each
 // target the model's transition read as L2 (an untried action: reward 0 and V of the state)
 // plus the planning bonus of K3.
-void plan(QTable& q, const DynaModel& model, const AgentParams& agent, const RecencyTable& recency,
+void plan(QTable& q, const DynaModel& model, const AgentParams& agent, const Recency& recency,
           const Rewards& rewards, double rate, Rng& rng) {
   const bool bonus = agent.recency.enabled && agent.recency.inPlanning;
   for (int k = 0; k < agent.planning.steps; ++k) {
@@ -85,7 +85,9 @@ std::vector<EpochRecord> runSeedReference(const Scenario& scenario, const AgentP
   std::vector<std::vector<double>> vstar;
   for (const auto& ph : scenario.phases) vstar.push_back(phaseOptimalValues(ph, sp, agent.gamma));  // M3, M3a
   QTable q = initialQ(states, agent.qInit, rng);                                   // L1
-  RecencyTable recency(states, agent.recency.scope, agent.recency.decay);          // R = 0
+  // R = 0. The clocked bookkeeping of the fast loop: the same doubles as the literal table
+  // (X3), at O(1) a step instead of a pass over every pair.
+  Recency recency(states, agent.recency.scope, agent.recency.decay);
   LiteralDetector detector(q, agent.detector);                                      // empty buffers
   std::optional<DynaModel> model;                                                   // K1: nothing known
   if (agent.planning.enabled) model.emplace(states);

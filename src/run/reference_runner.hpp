@@ -3,7 +3,9 @@
 // (run/runner.hpp) is checked against (tests/run/reference_runner_test.cpp). It does the
 // slow, obvious thing at every step:
 // - the Boltzmann draw is sampleBoltzmann (the rule's code, exp of every action);
-// - recency is the full RecencyTable, every pair touched every step (X2) and every epoch (X3);
+// - recency is the clocked Recency of the fast loop (X2-X3: it returns the literal
+//   RecencyTable's doubles exactly, tests/explore/recency_test and property/recency_prop), so
+//   that the composed learners' cost per step does not grow with the maze (issue 15 item 4);
 // - the detector keeps every pair's observations in a plain std::vector and recomputes the
 //   test from the latest ones (D1-D4), with no ring buffer and no shortcut;
 // - the transition is worked out from the maze with neighbour() every step (E1-E2), and the

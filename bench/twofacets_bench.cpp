@@ -246,9 +246,11 @@ std::vector<std::string> scaleSets(int side) {
 }
 void naiveOnMaze(benchmark::State& state, int side, bool rbe) {
   const ScaleMaze& sm = scaleMaze(side);
-  const long budget = 2'000'000;  // a tenth of run-naive-loop's default: the 63x63 RBE pass is slow
+  // A tenth of run-naive-loop's default at 7x7, less in proportion to the cells above it: the
+  // RBE loop's pass over every pair makes a 63x63 step about 80 times dearer.
+  const long budget = 2'000'000L * 49 / sm.m1.size();
   long steps = 0;
-  for (auto _ : state) steps += naive::runOnMaze(sm.m1, rbe, budget, static_cast<long>(sm.protocol.cap));
+  for (auto _ : state) steps += twofacets::naive::runOnMaze(sm.m1, rbe, budget, static_cast<long>(sm.protocol.cap));
   state.SetItemsProcessed(steps);
 }
 void cleanScaleMazes() {

@@ -168,7 +168,7 @@ Action addScaleTex(CLI::App& app) {
     tex::Files files;
     files["scale.tex"] = tex::header("Scale study", f->study) + defs;
     files["scale-table.tex"] = tex::header("Rows of the scale claims table", f->study + "/claims.csv") + table;
-    files["fig/scale-panels.gp"] = "# agents and legend labels of the scale figure (twofacets scale-tex)\n" + panels;
+    files["fig/scale-panels.gp"] = panels;
     StagedFiles staged(f->out);
     for (const auto& [name, content] : files) staged.add(name, content);
     staged.commit();

@@ -40,12 +40,14 @@ len() { "$BIN" maze check "$1" | sed 's/.*shortest path \([0-9]*\) steps/\1/'; }
 T=sc/mazes/15/1
 L1=$(len $T/M1.maze) L2=$(len $T/M2.maze) L3=$(len $T/M3.maze)
 P=(--set epoch.cap=22959 --set epoch.count=429 --set maze.change_epoch=172 --seeds 0-2 --spec "$SPEC" --threads 1)
-"$BIN" run --scenario S1 --agent dae --set maze.before=$T/M1.maze --set maze.after=$T/M2.maze "${P[@]}" --out r1 2>/dev/null ||
-  fail "run S1 dae"
+for a in dae rbe q_tmin1.5; do
+  "$BIN" run --scenario S1 --agent $a --set maze.before=$T/M1.maze --set maze.after=$T/M2.maze "${P[@]}" --out r1$a 2>/dev/null ||
+    fail "run S1 $a"
+done
 "$BIN" run --scenario S2 --agent rbe --set maze.before=$T/M1.maze --set maze.after=$T/M3.maze "${P[@]}" --out r2 2>/dev/null ||
   fail "run S2 rbe"
 # epochs.csv: scenario,agent,seed,epoch,maze,steps,... ; adaptation from epoch 172 on.
-readapt() { grep -v '^#' r1/epochs.csv | awk -F, -v lim="$(echo "1.5 * $L2" | bc)" 'NR > 1 && $4 >= 172 {
+readapt() { grep -v '^#' "r1$1/epochs.csv" | awk -F, -v lim="$(echo "1.5 * $L2" | bc)" 'NR > 1 && $4 >= 172 {
     if (!($3 in done)) { run[$3] = ($6 <= lim) ? run[$3] + 1 : 0; if (run[$3] == 3) { done[$3] = $4 - 2 - 172 + 1 } } }
     END { for (s = 0; s <= 2; s++) print s "," ((s in done) ? done[s] : 429 - 172 + 2) }'; }
 # S2: the epoch of the first step onto the opened cell is not in epochs.csv, but an epoch
@@ -56,9 +58,12 @@ shorter() { grep -v '^#' r2/epochs.csv | awk -F, -v lim=$((L1 - 1)) 'NR > 1 && $
     END { for (s = 0; s <= 2; s++) print s "," ((s in done) ? done[s] : 429 - 172 + 2) }'; }
 final() { grep -v '^#' r2/epochs.csv | awk -F, -v l3="$L3" 'NR > 1 && $4 >= 388 { sum[$3] += $6; n[$3]++ }
     END { for (s = 0; s <= 2; s++) printf "%d,%.9f\n", s, sum[s] / n[s] / l3 }'; }
-want1=$(readapt | paste -sd' ') got1=$(rows sc/runs.csv | awk -F, '$1 == 15 && $2 == 1 && $3 == "S1" && $4 == "dae" {print $5 "," $9}' | paste -sd' ')
-[ -n "$want1" ] && [ "$want1" = "$got1" ] && ok "S1 dae re-adaptation epochs from epochs.csv: $got1" ||
-  fail "S1 dae: runs.csv $got1, epochs.csv $want1"
+for a in dae rbe q_tmin1.5; do
+  want1=$(readapt $a | paste -sd' ')
+  got1=$(rows sc/runs.csv | awk -F, -v a=$a '$1 == 15 && $2 == 1 && $3 == "S1" && $4 == a {print $5 "," $9}' | paste -sd' ')
+  [ -n "$want1" ] && [ "$want1" = "$got1" ] && ok "S1 $a re-adaptation epochs from epochs.csv" ||
+    fail "S1 $a: runs.csv $got1, epochs.csv $want1"
+done
 got2=$(rows sc/runs.csv | awk -F, '$1 == 15 && $2 == 1 && $3 == "S2" && $4 == "rbe" {print $5 "," $9}')
 bad=$(join -t, <(echo "$got2") <(shorter) | awk -F, '$2 > $3')
 [ -n "$got2" ] && [ -z "$bad" ] && ok "S2 rbe: the short cut is entered no later than the first shorter epoch" ||

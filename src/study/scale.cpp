@@ -184,6 +184,7 @@ ScaleResult runScale(const StudyContext& ctx, const ScalePlan& plan, const Gener
   std::size_t total = 0, index = 0;
   for (const auto& s : plan.sizes) total += test ? s.testMazes : s.mazes;
   std::map<std::string, std::string> runFiles;  // path -> sha256, the claims' inputs
+  std::vector<std::pair<std::string, std::string>> points;  // runs.csv and the inputs it is sealed with
 
   for (const auto& size : plan.sizes) {
     StudyContext sized = ctx;
@@ -274,11 +275,17 @@ ScaleResult runScale(const StudyContext& ctx, const ScalePlan& plan, const Gener
         return {{"runs.csv", sealCsv(runsCsv(*collected), runsInputs)}};
       };
       (void)runPoint(sized, p, index, total, reporter);
-      const std::string runsPath = p.folder + "/runs.csv";
-      auto runs = readRuns(runsPath, runsInputs);
-      runFiles[runsPath] = sha256File(runsPath);
-      for (auto& r : runs) result.runs.push_back(std::move(r));
+      points.emplace_back(p.folder + "/runs.csv", runsInputs);
     }
+  }
+  // Every point's runs are read back from its file once all points exist (a point computed
+  // now, found, or computed by another process), so the tables rest on the files alone.
+  nlohmann::ordered_json m = studyManifest(ctx, "large state spaces (issue 15 item 3)", plan.file, plan.sha256,
+                                           claims::ClaimsFile{plan.file, plan.sha256, family, {}, {}});
+  for (const auto& [runsPath, runsInputs] : points) {
+    auto runs = readRuns(runsPath, runsInputs);
+    runFiles[runsPath] = sha256File(runsPath);
+    for (auto& r : runs) result.runs.push_back(std::move(r));
   }
   result.bands = scaleBands(result.runs);
 
@@ -346,7 +353,6 @@ ScaleResult runScale(const StudyContext& ctx, const ScalePlan& plan, const Gener
   writeFileAtomic(out + "/claims.json", claims::claimsJson(ev));
   writeFileAtomic(out + "/claims.csv", claims::claimsCsv(ev));
 
-  nlohmann::ordered_json m = studyManifest(ctx, "large state spaces (issue 15 item 3)", plan.file, plan.sha256, file);
   m["seeds"] = {{"per", "side"}, {"set", test ? "test" : "plan"}};
   m["generator"] = {{"file", generator.file},
                     {"sha256", generator.sha256},

@@ -136,7 +136,8 @@ Action addScaleTex(CLI::App& app) {
     std::string panels = "# The scale figure's agents, labels and data (twofacets scale-tex, from " + f->study +
                          "/summary.csv)\n";
     const std::vector<std::pair<std::string, std::string>> panelList{
-        {"S1", "epochs_after_change"}, {"S2", "found"}, {"S2", "epochs_after_change"}, {"S2", "final_error_per_step"}};
+        {"S1", "epochs_after_change"}, {"S2", "found"},        {"S2", "epochs_after_change"},
+        {"S2", "final_error_per_step"}, {"S1", "final_steps_ratio"}, {"S2", "final_steps_ratio"}};
     for (const char* scenario : {"S1", "S2"}) {
       std::vector<std::string> agents;
       for (const auto& pair : figures.pairs())

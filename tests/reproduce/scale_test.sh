@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# `twofacets scale`, `scale-tex`, `maze generate --size` and `maze check-triple` end to end
-# (ctest label "reproduce"; issue 15 item 3) on tests/data/plans/tiny_scale.toml (sides 7 and 15,
-# 2 triples of 3 seeds): the tables, the claims, one pair's measures recomputed from a plain
-# `twofacets run` on the same maze, resumption, --threads invariance, and the refusals (exit 2,
-# one line, nothing written).
+# `twofacets scale`, `scale-tex` and `maze generate --size` end to end (ctest label
+# "reproduce"; issue 15 item 3) on tests/data/plans/tiny_scale.toml (sides 7 and 15, 2 triples of
+# 3 seeds): the tables, the claims, measures recomputed from plain `twofacets run`s on the same
+# maze, resumption, --threads invariance, the small set and the report's files. The refusals
+# are tests/cli/scale_cli_test.sh.
 # Usage: scale_test.sh TWOFACETS SPEC_DIR REPRODUCE_DIR DATA_DIR (tests/data)
 set -u
 # shellcheck source=study_script_lib.sh
@@ -96,7 +96,7 @@ scale --out st --seeds test >/dev/null 2>&1 || fail "scale --seeds test"
 grep -q 'tfdef{scale}{Z1-15-verdict}' gen/scale.tex && grep -q 'tfdef{scale}{15-cap}{22959}' gen/scale.tex &&
   ok "scale.tex defines the verdicts and the protocol" || fail "scale.tex: $(head -5 gen/scale.tex)"
 [ "$(grep -c '\\\\$' gen/scale-table.tex)" -eq 2 ] && ok "scale-table.tex: 2 rows" || fail "scale-table.tex rows"
-grep -q '^\$P4 << EOD' gen/fig/scale-panels.gp && grep -q '^labels_S2\[5\] = ' gen/fig/scale-panels.gp &&
+grep -q '^\$P6 << EOD' gen/fig/scale-panels.gp && grep -q '^labels_S2\[5\] = ' gen/fig/scale-panels.gp &&
   ok "the figure's data blocks and labels" || fail "scale-panels.gp: $(head -5 gen/fig/scale-panels.gp)"
 
 # maze generate --size and check-triple.
@@ -105,28 +105,4 @@ for m in M1 M2 M3; do
   cmp -s <(grep -v '^;' g/0/$m.maze) <(grep -v '^;' sc/mazes/15/0/$m.maze) || fail "generate --size 15 triple 0 $m differs from the study's"
 done
 ok "maze generate --size 15 draws the study's triples"
-"$BIN" maze check-triple g/1 | grep -q 'S1 (M5) and S2 (M6) hold' && ok "check-triple passes a generated triple" ||
-  fail "check-triple g/1"
-mkdir -p bad1 bad2
-cp g/0/M1.maze g/0/M3.maze bad1/ && cp g/0/M1.maze bad1/M2.maze
-cp g/0/M1.maze g/0/M2.maze bad2/ && cp g/0/M1.maze bad2/M3.maze
-expect_error '^twofacets: bad1/M2.maze: S1 \(M5\): a shortest path of the first maze is still open' \
-  "check-triple refuses an S1 change that blocks nothing" "$BIN" maze check-triple bad1
-expect_error '^twofacets: bad2/M3.maze: S2 \(M6\): exactly one block must be removed' \
-  "check-triple refuses an S2 change that removes nothing" "$BIN" maze check-triple bad2
-for side in 8 5 65 abc; do
-  expect_error "size|side" "maze generate --size $side" "$BIN" maze generate --size $side --count 1 --seed 1 --out gs$side --spec "$SPEC"
-  [ -e gs$side ] && fail "--size $side wrote gs$side"
-done
-
-# The study's refusals: nothing written.
-expect_error 'only --seeds test' "scale --seeds 0-3" scale --out x1 --seeds 0-3
-sed 's/^side = 15/side = 16/' "$PLAN" >bad_side.toml
-expect_error 'bad_side.toml:[0-9]+:[0-9]+: .*maze side 16 must be odd' "a bad side in the plan" \
-  "$BIN" scale --plan bad_side.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out x2
-sed 's/^measure = "shortcut_epochs"/measure = "readapt_epochs"/' "$PLAN" >bad_measure.toml
-expect_error 'bad_measure.toml:[0-9]+:[0-9]+: .*changes to M3' "a measure of the other scenario" \
-  "$BIN" scale --plan bad_measure.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out x3
-for x in x1 x2 x3; do [ -e $x ] && fail "a refused study wrote $x"; done
-
 [ "$failures" -eq 0 ] && echo "scale_test: all passed" || { echo "scale_test: $failures failure(s)"; exit 1; }

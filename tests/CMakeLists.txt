@@ -105,3 +105,5 @@ twofacets_area_tests(study unit scale)
 target_compile_definitions(scale_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
 twofacets_script_test(reproduce_scale_test reproduce 600 reproduce/scale_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 twofacets_script_test(scale_cli_test unit 120 cli/scale_cli_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
+# A25-A27 name keys of reproduce/scale.toml (tests/config/spec_register_test.cpp).
+target_compile_definitions(spec_register_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")

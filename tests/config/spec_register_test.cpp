@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include <toml.hpp>
+
 #include "config/settings.hpp"
 
 namespace {
@@ -51,12 +53,24 @@ TEST(SpecRegister, EveryEntryNamesASwitchThatExists) {
   const std::string spec = TWOFACETS_SPEC_DIR;
   const auto agent = twofacets::Settings::fromFile(spec + "/agents/base.toml");
   const auto scenario = twofacets::Settings::fromFile(spec + "/scenarios/base.toml");
-  const std::set<std::string> flags{"--seeds", "--scenario FILE", "--agent FILE"};
+  const std::set<std::string> flags{"--seeds", "--scenario FILE", "--agent FILE", "maze generate --size"};
+  // A25-A27 (issue 15 item 3): keys of the scale study's plan ("table.key") and of the maze
+  // generator's parameters ("generator.key"), which the runs' base files do not hold.
+  const auto scalePlan = toml::parse(std::string(TWOFACETS_REPRODUCE_DIR) + "/scale.toml");
+  const auto generator = toml::parse(spec + "/mazes/generator.toml");
+  auto studyKey = [&](const std::string& s) {
+    const auto dot = s.find('.');
+    if (dot == std::string::npos) return false;
+    const std::string table = s.substr(0, dot), key = s.substr(dot + 1);
+    if (table == "generator") return generator.as_table().count(key) != 0;
+    return scalePlan.as_table().count(table) != 0 && scalePlan.at(table).is_table() &&
+           scalePlan.at(table).as_table().count(key) != 0;
+  };
   for (const auto& e : registerEntries()) {
     EXPECT_FALSE(e.switches.empty()) << e.id << " names no switch";
     for (const auto& s : e.switches)
-      EXPECT_TRUE(agent.has(s) || scenario.has(s) || flags.count(s) != 0)
-          << e.id << " names switch '" << s << "', which is neither a spec key nor a flag";
+      EXPECT_TRUE(agent.has(s) || scenario.has(s) || flags.count(s) != 0 || studyKey(s))
+          << e.id << " names switch '" << s << "', which is neither a spec key, a study plan's key nor a flag";
   }
 }
 

@@ -14,6 +14,7 @@
 #include "run/plan.hpp"
 #include "study/robustness_plan.hpp"
 #include "study/sensitivity_plan.hpp"
+#include "study/scale_plan.hpp"
 #include "study/stochastic_plan.hpp"
 
 namespace twofacets::fuzz {
@@ -150,6 +151,24 @@ int fuzzStochastic(const std::uint8_t* data, std::size_t size) {
     require(p->slips[i].value >= 0 && p->slips[i].value <= 1 && (i == 0 || p->slips[i].value > p->slips[i - 1].value),
             "a slip outside [0, 1] or out of order");
   require(p->quiet.first >= 1 && p->quiet.first <= p->quiet.last, "an empty quiet window");
+  return 0;
+}
+
+// The scale plan against the figures plan (its claims name the figures' pairs) and the two
+// scenarios' mazes after the change.
+int fuzzScale(const std::uint8_t* data, std::size_t size) {
+  static const Plan figures = loadPlan(specDir() + "/../reproduce/figures.toml", specDir());
+  static const std::vector<std::pair<std::string, std::string>> after{{"S1", "M2"}, {"S2", "M3"}};
+  const std::string path = scratchFile("scale.toml", asText(data, size));
+  std::optional<study::ScalePlan> p;
+  if (!accepts([&] { p = study::loadScalePlan(path, figures, after); })) return 0;
+  require(!p->sizes.empty(), "a scale plan without sides");
+  for (const auto& s : p->sizes) {
+    require(s.side >= 7 && s.side <= 63 && s.side % 2 == 1 && s.mazes >= 1 && s.testMazes >= 1, "a bad side or triple count");
+    const auto pr = study::scaledProtocol(p->scaling, s.side);
+    require(pr.cap >= 1 && pr.epochs >= 2 && pr.changeEpoch >= 2 && pr.changeEpoch <= pr.epochs, "a protocol out of range");
+  }
+  for (const auto& c : p->claims) require(c.agents.size() == 2 && !c.sides.empty(), "a claim without two agents or sides");
   return 0;
 }
 

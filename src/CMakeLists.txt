@@ -30,6 +30,7 @@ target_sources(twofacets_core PRIVATE textbook/plan.cpp textbook/curves.cpp text
 target_sources(twofacets_core PRIVATE study/cross.cpp)  # the cross-comparison (issue 14 item 3)
 target_sources(twofacets_core PRIVATE maze/slip_values.cpp study/stochastic_plan.cpp study/stochastic.cpp
   tex/stochastic.cpp)  # the stochastic mazes (issue 15 item 1)
+target_sources(twofacets_core PRIVATE game/game_spec.cpp game/play.cpp game/metrics.cpp game/study.cpp game/tex.cpp)  # the coordination game (issue 15 item 2)
 add_dependencies(twofacets_core twofacets_version_info)
 target_compile_features(twofacets_core PUBLIC cxx_std_20)
 target_include_directories(twofacets_core PUBLIC
@@ -50,6 +51,7 @@ target_sources(twofacets PRIVATE cli/tex_command.cpp cli/verify_command.cpp)
 target_sources(twofacets PRIVATE cli/mechanism_command.cpp)
 target_sources(twofacets PRIVATE cli/stochastic_command.cpp)  # issue 15 item 1
 target_sources(twofacets PRIVATE cli/textbook_command.cpp)  # issue 14 item 4
+target_sources(twofacets PRIVATE cli/game_command.cpp)  # issue 15 item 2
 target_sources(twofacets PRIVATE cli/common_flags.cpp)  # the flags several commands share
 target_link_libraries(twofacets PRIVATE twofacets::core CLI11::CLI11 twofacets::warnings)
 set_target_properties(twofacets PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

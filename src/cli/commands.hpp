@@ -39,5 +39,8 @@ Action addTex(CLI::App& app);
 // `verify`: the seals of results files and folders (verify_command.cpp).
 Action addVerify(CLI::App& app);
 // The flags several commands share are in common_flags.hpp.
+// The coordination game (game_command.cpp; issue 15 item 2): the study and its LaTeX.
+Action addGame(CLI::App& app, const std::vector<std::string>& argv);
+Action addGameTex(CLI::App& app);
 
 }  // namespace twofacets::cli

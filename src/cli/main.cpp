@@ -60,6 +60,8 @@ int dispatch(int argc, char** argv) {
   cli::Action textbookTex = cli::addTextbookTex(app);
   cli::Action texAction = cli::addTex(app);
   cli::Action verifyAction = cli::addVerify(app);
+  cli::Action gameAction = cli::addGame(app, args);  // issue 15 item 2
+  cli::Action gameTex = cli::addGameTex(app);
   cli::refuseEmptyValues(app);
   try {
     app.parse(argc, argv);
@@ -92,6 +94,8 @@ int dispatch(int argc, char** argv) {
   if (app.got_subcommand("textbook-tex")) return textbookTex();
   if (app.got_subcommand("tex")) return texAction();
   if (app.got_subcommand("verify")) return verifyAction();
+  if (app.got_subcommand("game")) return gameAction();
+  if (app.got_subcommand("game-tex")) return gameTex();
   return 2;
 }
 

@@ -42,10 +42,13 @@ std::string formatValue(const toml::value& v) {
 }
 
 Settings Settings::fromFile(const std::string& path) {
-  const toml::value root = parseTomlFile(path, path + ": cannot open file");
+  return fromTable(parseTomlFile(path, path + ": cannot open file"), path);
+}
+
+Settings Settings::fromTable(const toml::value& table, const std::string& path) {
   Settings s;
   const auto dir = std::filesystem::path(path).parent_path().string();
-  flatten(root, "", path, dir, s.entries_);
+  flatten(table, "", path, dir, s.entries_);
   return s;
 }
 

@@ -22,6 +22,9 @@ class Settings {
  public:
   // Reads and flattens a TOML file ([a] b = 1 becomes "a.b"). Throws InputError.
   static Settings fromFile(const std::string& path);
+  // The same for a table already parsed from `path` (the coordination game's [agent] table,
+  // whose file also holds arrays, which settings do not take).
+  static Settings fromTable(const toml::value& table, const std::string& path);
 
   // Applies the overlay's values; a key the base lacks is an error at its origin.
   void overlay(const Settings& upper);

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "core/rng.hpp"
@@ -17,13 +18,54 @@
 
 namespace twofacets {
 
+// B1 for a row of any length (at least one action): the maze's four (the functions below), the
+// coordination game's two (spec/algorithms.md W4), or a span of dynamic extent. The weights of
+// a fixed extent N are a std::array<double, N>, of a dynamic one a std::vector.
+template <std::size_t N>
+using BoltzmannWeightsOf = std::conditional_t<N == std::dynamic_extent, std::vector<double>, std::array<double, N>>;
+
 // The unnormalised weights exp((q_a - max q)/T); the largest is exactly 1.
-std::array<double, kActions> boltzmannWeights(std::span<const double, kActions> q, double t);
-std::array<double, kActions> boltzmannProbabilities(std::span<const double, kActions> q, double t);
+template <std::size_t N>
+BoltzmannWeightsOf<N> boltzmannWeights(std::span<const double, N> q, double t) {
+  const double top = *std::max_element(q.begin(), q.end());
+  BoltzmannWeightsOf<N> w{};
+  if constexpr (N == std::dynamic_extent) w.resize(q.size());
+  for (std::size_t a = 0; a < q.size(); ++a) w[a] = std::exp((q[a] - top) / t);
+  return w;
+}
+
+template <std::size_t N>
+BoltzmannWeightsOf<N> boltzmannProbabilities(std::span<const double, N> q, double t) {
+  auto w = boltzmannWeights(q, t);
+  double sum = 0;
+  for (double x : w) sum += x;
+  for (double& x : w) x /= sum;
+  return w;
+}
 
 // Draws one action (one engine draw per call): u = U[0,1) * sum of weights; for each action in
 // order, return it if u < its weight, else subtract its weight from u. An action of weight 0
 // is never chosen.
+template <std::size_t N>
+int sampleBoltzmann(std::span<const double, N> q, double t, Rng& rng) {
+  const auto w = boltzmannWeights(q, t);
+  double sum = 0;
+  for (double x : w) sum += x;
+  double u = uniform01(rng) * sum;
+  int last = 0;
+  for (std::size_t a = 0; a < w.size(); ++a) {
+    const double wa = w[a];
+    if (wa <= 0) continue;
+    if (u < wa) return static_cast<int>(a);
+    u -= wa;
+    last = static_cast<int>(a);
+  }
+  return last;  // rounding left u at or above the last weight
+}
+
+// The maze's four actions: the templates at N = kActions (also taking a std::array row).
+std::array<double, kActions> boltzmannWeights(std::span<const double, kActions> q, double t);
+std::array<double, kActions> boltzmannProbabilities(std::span<const double, kActions> q, double t);
 int sampleBoltzmann(std::span<const double, kActions> q, double t, Rng& rng);
 
 // ---------------------------------------------------------------------------------------------

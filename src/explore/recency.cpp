@@ -14,29 +14,30 @@ RecencyScope parseRecencyScope(std::string_view s) {
 
 std::string_view toString(RecencyScope s) { return s == RecencyScope::Global ? "global" : "state"; }
 
-namespace {
-std::size_t at(int s, int a) { return static_cast<std::size_t>(s * kActions + a); }
-}  // namespace
-
-Recency::Recency(int states, RecencyScope scope, double decay)
+template <int kA>
+BasicRecency<kA>::BasicRecency(int states, RecencyScope scope, double decay)
     : scope_(scope),
       decay_(decay),
-      d_(static_cast<std::size_t>(states * kActions), 0.0),
-      stamp_(static_cast<std::size_t>(states * kActions), 0.0) {}
+      d_(static_cast<std::size_t>(states * kA), 0.0),
+      stamp_(static_cast<std::size_t>(states * kA), 0.0) {}
 
-double Recency::value(int s, int a) const {
-  const double n = scope_ == RecencyScope::Global ? count<RecencyScope::Global>(at(s, a))
-                                                  : count<RecencyScope::State>(at(s, a));
-  return d_[at(s, a)] + n;
+template <int kA>
+double BasicRecency<kA>::value(int s, int a) const {
+  const auto at = static_cast<std::size_t>(s * kA + a);
+  const double n = scope_ == RecencyScope::Global ? count<RecencyScope::Global>(at)
+                                                  : count<RecencyScope::State>(at);
+  return d_[at] + n;
 }
 
-std::array<double, kActions> Recency::row(int s) const {
-  std::array<double, kActions> r{};
-  for (int a = 0; a < kActions; ++a) r[static_cast<std::size_t>(a)] = value(s, a);
+template <int kA>
+std::array<double, BasicRecency<kA>::kCount> BasicRecency<kA>::row(int s) const {
+  std::array<double, kCount> r{};
+  for (int a = 0; a < kA; ++a) r[static_cast<std::size_t>(a)] = value(s, a);
   return r;
 }
 
-void Recency::choose(int s, int a) {
+template <int kA>
+void BasicRecency<kA>::choose(int s, int a) {
   if (scope_ == RecencyScope::Global) chooseCurrent<RecencyScope::Global>(s, a);
   else chooseCurrent<RecencyScope::State>(s, a);
 }
@@ -44,7 +45,8 @@ void Recency::choose(int s, int a) {
 // X3 for every pair, as RecencyTable::endEpoch: d = decay (d + n), n = 0. One pass with no
 // dependence between pairs, so the compiler may do two pairs per instruction; each pair still
 // gets its own subtraction (exact), addition and multiplication, in that order.
-void Recency::endEpoch() {
+template <int kA>
+void BasicRecency<kA>::endEpoch() {
   const std::size_t pairs = d_.size();
   double* __restrict const d = d_.data();
   double* __restrict const stamp = stamp_.data();
@@ -66,6 +68,10 @@ void Recency::endEpoch() {
   }
   clock_ = 0;
 }
+
+// The mazes' four actions and the coordination game's two (W5).
+template class BasicRecency<kActions>;
+template class BasicRecency<2>;
 
 RecencyTable::RecencyTable(int states, RecencyScope scope, double decay)
     : scope_(scope),

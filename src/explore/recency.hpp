@@ -26,11 +26,16 @@ enum class RecencyScope {
 RecencyScope parseRecencyScope(std::string_view s);  // throws std::invalid_argument
 std::string_view toString(RecencyScope s);
 
-class Recency {
+// Templated on the action count: the mazes use Recency (kActions = 4), the coordination game
+// (spec/algorithms.md W5) BasicRecency<2>. The member functions are instantiated for both in
+// recency.cpp.
+template <int kA>
+class BasicRecency {
  public:
-  Recency(int states, RecencyScope scope, double decay);
+  static constexpr std::size_t kCount = static_cast<std::size_t>(kA);
+  BasicRecency(int states, RecencyScope scope, double decay);
   // R(s, a) for every action of s.
-  std::array<double, kActions> row(int s) const;
+  std::array<double, kCount> row(int s) const;
   double value(int s, int a) const;
 // X2: after choosing a in s.
   void choose(int s, int a);
@@ -42,15 +47,15 @@ class Recency {
   // exactly value(s, a).
   template <RecencyScope kScope>
   void addBonus(int s, const double* q, double weight, double* qp) const {
-    const auto base = static_cast<std::size_t>(s * kActions);
-    for (std::size_t a = 0; a < kActions; ++a)
+    const auto base = static_cast<std::size_t>(s * kA);
+    for (std::size_t a = 0; a < kCount; ++a)
       qp[a] = q[a] + weight * (d_[base + a] + count<kScope>(base + a));
   }
   // The global scope's row of s without the clock: z[a] = q[a] + weight (d - stamp), so that
   // Q'(s, a) = z[a] + weight clock() in exact arithmetic (explore/screen_cache.hpp).
   void clockFree(int s, const double* q, double weight, double* z) const {
-    const auto base = static_cast<std::size_t>(s * kActions);
-    for (std::size_t a = 0; a < kActions; ++a) z[a] = q[a] + weight * (d_[base + a] - stamp_[base + a]);
+    const auto base = static_cast<std::size_t>(s * kA);
+    for (std::size_t a = 0; a < kCount; ++a) z[a] = q[a] + weight * (d_[base + a] - stamp_[base + a]);
   }
   double clock() const { return clock_; }
   // Global scope: at least the largest |d| of any pair (d changes only at epoch ends, which
@@ -59,12 +64,12 @@ class Recency {
   // X2, after addBonus(s, ...) in the same step.
   template <RecencyScope kScope>
   void chooseCurrent(int s, int a) {
-    const auto base = static_cast<std::size_t>(s * kActions);
+    const auto base = static_cast<std::size_t>(s * kA);
     if constexpr (kScope == RecencyScope::Global) {
       clock_ += 1.0;
       stamp_[base + static_cast<std::size_t>(a)] = clock_;
     } else {
-      for (std::size_t b = 0; b < kActions; ++b) stamp_[base + b] += 1.0;
+      for (std::size_t b = 0; b < kCount; ++b) stamp_[base + b] += 1.0;
       stamp_[base + static_cast<std::size_t>(a)] = 0.0;
     }
     d_[base + static_cast<std::size_t>(a)] = 0.0;
@@ -85,6 +90,8 @@ class Recency {
   double clock_ = 0;           // Global: steps so far in the current epoch
   double maxDecayed_ = 0;
 };
+
+using Recency = BasicRecency<kActions>;
 
 // The literal reading: a full table of (d, n), every pair touched every step.
 class RecencyTable {

@@ -10,15 +10,19 @@
 
 namespace twofacets {
 
-struct QTable {
+// Templated on the action count: the mazes' QTable has kActions = 4, the coordination game's
+// (spec/algorithms.md W4) two.
+template <int kA>
+struct BasicQTable {
+  static constexpr std::size_t kCount = static_cast<std::size_t>(kA);
   int states = 0;
-  std::vector<double> q;  // states * kActions, row-major
+  std::vector<double> q;  // states * kA, row-major
 
-  static std::size_t pair(int s, int a) { return static_cast<std::size_t>(s * kActions + a); }
+  static std::size_t pair(int s, int a) { return static_cast<std::size_t>(s * kA + a); }
   double& at(int s, int a) { return q[pair(s, a)]; }
   double at(int s, int a) const { return q[pair(s, a)]; }
-  std::span<const double, kActions> row(int s) const {
-    return std::span<const double, kActions>(q.data() + pair(s, 0), kActions);
+  std::span<const double, kCount> row(int s) const {
+    return std::span<const double, kCount>(q.data() + pair(s, 0), kCount);
   }
   // V(s) = max_a Q(s, a)
   double value(int s) const {
@@ -27,17 +31,22 @@ struct QTable {
   }
 };
 
+using QTable = BasicQTable<kActions>;
+
 struct QInit {
   double low = 0;
   double high = 0;
 };
 
 // L1 (spec/algorithms.md): every Q(s, a) drawn uniformly from [low, high), in pair order
-// (state-major, then N, S, W, E). This is the first use of the run's stream.
-inline QTable initialQ(int states, const QInit& init, Rng& rng) {
-  QTable t{states, std::vector<double>(static_cast<std::size_t>(states * kActions))};
+// (state-major, then the actions in order: N, S, W, E in a maze). This is the first use of the
+// run's stream.
+template <int kA>
+BasicQTable<kA> initialQTable(int states, const QInit& init, Rng& rng) {
+  BasicQTable<kA> t{states, std::vector<double>(static_cast<std::size_t>(states * kA))};
   for (double& v : t.q) v = uniformIn(rng, init.low, init.high);
   return t;
 }
+inline QTable initialQ(int states, const QInit& init, Rng& rng) { return initialQTable<kActions>(states, init, rng); }
 
 }  // namespace twofacets

@@ -1,0 +1,160 @@
+#include "game/tex.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "core/json_seal.hpp"
+#include "core/seal.hpp"
+#include "stats/descriptive.hpp"
+#include "study/csv.hpp"
+#include "tex/latex.hpp"
+
+namespace twofacets::game {
+namespace {
+
+using tex::define;
+using tex::number;
+
+std::string gpString(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// A study file's body, its seal checked and equal to the manifest's record of it.
+std::string checkedBody(const std::string& dir, const std::string& name, const nlohmann::ordered_json& manifest) {
+  const std::string path = dir + "/" + name;
+  const std::string text = readFileText(path);
+  const Unsealed u = unsealCsv(text, path);
+  const auto& outputs = manifest.at("outputs");
+  if (!outputs.contains(name)) throw InputError(path + ": the study's manifest.json does not record it");
+  const auto& rec = outputs.at(name);
+  if (rec.at("lines").get<std::uint64_t>() != u.seal.lines || rec.at("inputs").get<std::string>() != u.seal.inputs ||
+      rec.at("sha256").get<std::string>() != u.seal.sha256)
+    throw InputError(path + ": its seal is not the one manifest.json records (a file of another run)");
+  return std::string(u.body);
+}
+
+double field(const std::vector<std::string>& row, std::size_t i, const std::string& origin) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(row.at(i), &used);
+    if (used != row.at(i).size()) throw std::invalid_argument("trailing");
+    return v;
+  } catch (const std::exception&) {
+    throw InputError(origin + ": column " + std::to_string(i + 1) + " is not a number");
+  }
+}
+
+std::string letter(std::size_t k) { return std::string(1, static_cast<char>('a' + k)); }
+
+}  // namespace
+
+std::map<std::string, std::string> gameTexFiles(const GamePlan& plan, const std::string& resultsDir,
+                                                const std::map<std::string, std::string>& legends,
+                                                const std::string& legendsFile) {
+  const std::string manifestPath = resultsDir + "/manifest.json";
+  nlohmann::ordered_json manifest;
+  try {
+    manifest = unsealJson(readFileText(manifestPath), manifestPath);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(manifestPath + ": " + e.what());
+  }
+  try {
+    if (manifest.at("game").get<std::string>() != plan.game.name)
+      throw InputError(manifestPath + ": a study of game '" + manifest.at("game").get<std::string>() + "', not '" +
+                       plan.game.name + "'");
+    const std::string seedsBody = checkedBody(resultsDir, "seeds.csv", manifest);
+    const std::string claimsBody = checkedBody(resultsDir, "claims.csv", manifest);
+    checkedBody(resultsDir, "rounds.csv", manifest);
+    std::string out = tex::header("twofacets game-tex", manifest.at("inputs").get<std::string>());
+    const auto& seeds = manifest.at("seeds");
+    out += define("game", "seeds", std::to_string(seeds.at("first").get<std::uint64_t>()) + "--" +
+                                       std::to_string(seeds.at("last").get<std::uint64_t>()));
+    out += define("game", "seedcount", std::to_string(seeds.at("count").get<std::uint64_t>()));
+    out += define("game", "rounds", std::to_string(plan.game.rounds));
+    out += define("game", "switches", std::to_string(plan.game.segments.size() - 1));
+    out += define("game", "run", std::to_string(plan.game.recoordinationRun));
+    out += define("game", "basis", toString(plan.game.basis));
+    std::string switchList;
+    for (std::size_t j = 1; j < plan.game.segments.size(); ++j)
+      switchList += (switchList.empty() ? "" : ", ") + std::to_string(plan.game.segments[j].fromRound);
+    out += define("game", "switch-rounds", switchList);
+
+    // Per agent, from seeds.csv: mean re-coordination over the switches, the share censored,
+    // the payoff of the first segment, detections per seed.
+    const auto rows = study::parseCsv(seedsBody, resultsDir + "/seeds.csv");
+    for (const auto& agent : plan.agents) {
+      std::vector<double> rec, first;
+      double censored = 0, detections = 0;
+      std::size_t switches = 0, seedsSeen = 0;
+      for (std::size_t i = 1; i < rows.size(); ++i) {
+        const auto& r = rows[i];
+        if (r.size() != 11) throw InputError(resultsDir + "/seeds.csv:" + std::to_string(i + 1) + ": expected 11 fields");
+        if (r[0] != agent) continue;
+        const std::string origin = resultsDir + "/seeds.csv:" + std::to_string(i + 1);
+        const double segment = field(r, 2, origin);
+        detections += field(r, 10, origin);
+        if (segment == 1) {
+          first.push_back(field(r, 6, origin));
+          ++seedsSeen;
+        } else {
+          rec.push_back(field(r, 8, origin));
+          censored += field(r, 9, origin);
+          ++switches;
+        }
+      }
+      if (first.empty() || rec.empty()) throw InputError(resultsDir + "/seeds.csv: no rows of agent '" + agent + "'");
+      out += define("game", agent + "-recoord", number(stats::mean(rec)));
+      out += define("game", agent + "-recoord-median", number(stats::median(rec)));
+      out += define("game", agent + "-censored", number(100.0 * censored / static_cast<double>(switches), 2));
+      out += define("game", agent + "-payoff1", number(stats::mean(first)));
+      out += define("game", agent + "-detections", number(detections / static_cast<double>(seedsSeen)));
+    }
+
+    // The claims: verdict, effect and interval, adjusted p, power, MDE; and the table's rows.
+    const auto claimRows = study::parseCsv(claimsBody, resultsDir + "/claims.csv");
+    std::string table;
+    for (std::size_t i = 1; i < claimRows.size(); ++i) {
+      const auto& r = claimRows[i];
+      if (r.size() != 16) throw InputError(resultsDir + "/claims.csv:" + std::to_string(i + 1) + ": expected 16 fields");
+      const std::string origin = resultsDir + "/claims.csv:" + std::to_string(i + 1);
+      const std::string& id = r[0];
+      std::string verdict = r[2];
+      for (char& c : verdict)
+        if (c == '_') c = ' ';
+      out += define("game", id + "-verdict", verdict);
+      out += define("game", id + "-effect", number(field(r, 6, origin)));
+      out += define("game", id + "-ci", "[" + number(field(r, 7, origin)) + ", " + number(field(r, 8, origin)) + "]");
+      out += define("game", id + "-p", tex::pValue(field(r, 5, origin)));
+      out += define("game", id + "-power", number(field(r, 10, origin), 2));
+      out += define("game", id + "-mde", number(field(r, 12, origin)));
+      table += tex::escape(id) + " & " + tex::escape(r[1]) + " & " + number(field(r, 6, origin)) + " [" +
+               number(field(r, 7, origin)) + ", " + number(field(r, 8, origin)) + "] & " + tex::pValue(field(r, 5, origin)) +
+               " & " + number(field(r, 10, origin), 2) + " & " + number(field(r, 12, origin)) + " & " + tex::escape(verdict) +
+               " \\\\\n";
+    }
+    std::map<std::string, std::string> files;
+    files["game.tex"] = out;
+    files["game-claims-table.tex"] = tex::header("twofacets game-tex", manifest.at("inputs").get<std::string>()) + table;
+    for (std::size_t k = 0; k < plan.panels.size(); ++k) {
+      std::string gp = "# Written by twofacets game-tex from " + plan.path + ": panel " + letter(k) + "\n";
+      gp += "rounds = " + std::to_string(plan.game.rounds) + "\nn = " + std::to_string(plan.panels[k].size()) + "\n";
+      gp += "switches = " + gpString(switchList) + "\n";
+      for (std::size_t i = 0; i < plan.panels[k].size(); ++i) {
+        const std::string& agent = plan.panels[k][i];
+        const auto it = legends.find(agent);
+        if (it == legends.end()) throw InputError(legendsFile + ": no legend for agent '" + agent + "' of the game's figure");
+        gp += "agent" + std::to_string(i + 1) + " = " + gpString(agent) + "\nlabel" + std::to_string(i + 1) + " = " +
+              gpString(it->second) + "\n";
+      }
+      files["fig/game-" + letter(k) + ".gp"] = gp;
+    }
+    return files;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(manifestPath + ": " + e.what());
+  }
+}
+
+}  // namespace twofacets::game

@@ -24,3 +24,4 @@ twofacets_add_property(maze_prop maze_prop.cpp)
 target_link_libraries(maze_prop PRIVATE Eigen3::Eigen)  # value iteration as an independent oracle for M3
 twofacets_add_property(textbook_prop textbook_prop.cpp)
 twofacets_add_property(slip_prop slip_prop.cpp)  # E3 and M3a (issue 15 item 1)
+twofacets_add_property(game_prop game_prop.cpp)  # issue 15 item 2: B1 at any action count, W7

@@ -96,3 +96,12 @@ twofacets_script_test(reproduce_integrity_test reproduce 300 reproduce/integrity
 # The report: Makefile.paper at a small seed count into temporary folders with this build's
 # binary, the PDF checked with pdftotext. Needs the report profile of scripts/install-deps.sh.
 twofacets_script_test(report_pdf_test report 900 report/report_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+
+# The coordination game (issue 15 item 2): W1-W9, B1 and X1-X3 generalised to an action count,
+# the refusals of bad game data (exit 2, one line, nothing written) and the study end to end on
+# the plan's test_seeds.
+twofacets_area_tests(game unit game_spec game_play game_study)
+target_compile_definitions(game_study_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
+twofacets_area_tests(explore unit boltzmann_actions recency_actions)
+twofacets_script_test(game_cli_test unit 120 cli/game_cli_test.sh $<TARGET_FILE:twofacets> ${spec})
+twofacets_script_test(reproduce_game_test reproduce 300 reproduce/game_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro})

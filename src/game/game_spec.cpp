@@ -59,7 +59,7 @@ const Segment& GameSpec::segmentOf(long long round) const {
 GameSpec loadGame(const std::string& path) {
   const toml::value root = parseTomlFile(path, "--game " + path + ": cannot open file");
   const TomlTable top{root, path, "the game file"};
-  top.allowOnly({"game", "opponent", "recoordination", "recency", "agent"});
+  top.allowOnly({"game", "opponent", "recoordination", "agent"});
   GameSpec g;
   g.path = path;
   g.sha256 = sha256File(path, kSpecFileLimit);
@@ -68,8 +68,9 @@ GameSpec loadGame(const std::string& path) {
     throw InputError("--game " + path + ": the game's " + why + " (spec/algorithms.md R1)");
 
   const TomlTable game = tableAt(top, "game", "[game]");
-  game.allowOnly({"rounds", "payoff"});
+  game.allowOnly({"rounds", "payoff", "epoch_rounds"});
   g.rounds = game.integer("rounds", 2, kMaxRounds);
+  g.epochRounds = game.integer("epoch_rounds", 0, g.rounds);
   const toml::value& payoff = game.get("payoff");
   if (!payoff.is_array() || payoff.as_array().size() != static_cast<std::size_t>(kGameActions))
     game.fail(payoff, "payoff must be a 2 x 2 matrix: an array of 2 rows (the learner's actions) of 2 numbers");
@@ -128,9 +129,6 @@ GameSpec loadGame(const std::string& path) {
   } catch (const std::invalid_argument& e) {
     rec.fail(rec.get("basis"), std::string("basis: ") + e.what());
   }
-  const TomlTable recency = tableAt(top, "recency", "[recency]");
-  recency.allowOnly({"epoch_rounds"});
-  g.epochRounds = recency.integer("epoch_rounds", 0, g.rounds);
   if (top.has("agent")) {
     const toml::value& agent = top.get("agent");
     if (!agent.is_table()) top.fail(agent, "'agent' must be a table of agent keys");

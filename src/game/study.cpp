@@ -159,10 +159,15 @@ GamePlan loadGamePlan(const std::string& path, const std::string& specDir) {
   std::set<std::string> seen;
   for (const auto& [name, at] : t.texts("agents", false)) {
     if (!seen.insert(name).second) t.fail(*at, "agent '" + name + "' is named twice");
+    const auto known = knownNames(specDir + "/agents");
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      t.fail(*at, "unknown agent '" + name + "' (not a preset of " + specDir + "/agents)");
+    // Resolved now, so that a game key a preset lacks fails here, at the game file's line.
     try {
       resolveGameAgent(specDir, name, plan.game);
     } catch (const InputError& e) {
-      t.fail(*at, e.what());
+      if (std::string(e.what()).rfind(plan.game.path + ":", 0) == 0) throw;
+      t.fail(*at, "agent '" + name + "': " + e.what());
     }
     plan.agents.push_back(name);
   }

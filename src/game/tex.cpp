@@ -141,7 +141,9 @@ std::map<std::string, std::string> gameTexFiles(const GamePlan& plan, const std:
     for (std::size_t k = 0; k < plan.panels.size(); ++k) {
       std::string gp = "# Written by twofacets game-tex from " + plan.path + ": panel " + letter(k) + "\n";
       gp += "rounds = " + std::to_string(plan.game.rounds) + "\nn = " + std::to_string(plan.panels[k].size()) + "\n";
-      gp += "switches = " + gpString(switchList) + "\n";
+      std::string spaced;  // gnuplot's words()
+      for (std::size_t j = 1; j < plan.game.segments.size(); ++j) spaced += " " + std::to_string(plan.game.segments[j].fromRound);
+      gp += "switches = " + gpString(spaced) + "\n";
       for (std::size_t i = 0; i < plan.panels[k].size(); ++i) {
         const std::string& agent = plan.panels[k][i];
         const auto it = legends.find(agent);

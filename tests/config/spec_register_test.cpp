@@ -9,6 +9,7 @@
 #include <string>
 
 #include "config/settings.hpp"
+#include "config/toml_file.hpp"
 
 namespace {
 
@@ -47,6 +48,21 @@ TEST(SpecRegister, EntriesAreNumberedFromA1WithoutGaps) {
   }
 }
 
+// A dotted key of the coordination game's file (A22-A24): its tables hold arrays, which
+// Settings does not read.
+bool isGameKey(const std::string& key) {
+  const toml::value game = twofacets::parseTomlFile(std::string(TWOFACETS_SPEC_DIR) + "/games/coordination.toml", "no game file");
+  const toml::value* v = &game;
+  std::size_t from = 0;
+  for (std::size_t dot = 0; dot != std::string::npos; from = dot + 1) {
+    dot = key.find('.', from);
+    const std::string part = key.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+    if (!v->is_table() || v->as_table().count(part) == 0) return false;
+    v = &v->as_table().at(part);
+  }
+  return true;
+}
+
 TEST(SpecRegister, EveryEntryNamesASwitchThatExists) {
   const std::string spec = TWOFACETS_SPEC_DIR;
   const auto agent = twofacets::Settings::fromFile(spec + "/agents/base.toml");
@@ -55,7 +71,7 @@ TEST(SpecRegister, EveryEntryNamesASwitchThatExists) {
   for (const auto& e : registerEntries()) {
     EXPECT_FALSE(e.switches.empty()) << e.id << " names no switch";
     for (const auto& s : e.switches)
-      EXPECT_TRUE(agent.has(s) || scenario.has(s) || flags.count(s) != 0)
+      EXPECT_TRUE(agent.has(s) || scenario.has(s) || flags.count(s) != 0 || isGameKey(s))
           << e.id << " names switch '" << s << "', which is neither a spec key nor a flag";
   }
 }

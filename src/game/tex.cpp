@@ -126,7 +126,9 @@ std::map<std::string, std::string> gameTexFiles(const GamePlan& plan, const std:
         if (c == '_') c = ' ';
       out += define("game", id + "-verdict", verdict);
       out += define("game", id + "-effect", number(field(r, 6, origin)));
-      out += define("game", id + "-ci", "[" + number(field(r, 7, origin)) + ", " + number(field(r, 8, origin)) + "]");
+      std::string ci = "[";  // appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict) on that
+      ci += number(field(r, 7, origin)) + ", " + number(field(r, 8, origin)) + "]";
+      out += define("game", id + "-ci", ci);
       out += define("game", id + "-p", tex::pValue(field(r, 5, origin)));
       out += define("game", id + "-power", number(field(r, 10, origin), 2));
       out += define("game", id + "-mde", number(field(r, 12, origin)));
@@ -142,7 +144,10 @@ std::map<std::string, std::string> gameTexFiles(const GamePlan& plan, const std:
       std::string gp = "# Written by twofacets game-tex from " + plan.path + ": panel " + letter(k) + "\n";
       gp += "rounds = " + std::to_string(plan.game.rounds) + "\nn = " + std::to_string(plan.panels[k].size()) + "\n";
       std::string spaced;  // gnuplot's words()
-      for (std::size_t j = 1; j < plan.game.segments.size(); ++j) spaced += " " + std::to_string(plan.game.segments[j].fromRound);
+      for (std::size_t j = 1; j < plan.game.segments.size(); ++j) {
+        spaced += ' ';
+        spaced += std::to_string(plan.game.segments[j].fromRound);
+      }
       gp += "switches = " + gpString(spaced) + "\n";
       for (std::size_t i = 0; i < plan.panels[k].size(); ++i) {
         const std::string& agent = plan.panels[k][i];

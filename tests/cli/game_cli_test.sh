@@ -25,8 +25,8 @@ PY
   [ "$rc" -eq 2 ] || fail "$name: exit $rc, expected 2 ($err)"
   [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] || fail "$name: not one line: $err"
   case "$err" in
-    "$dir/coordination.toml:$where:"*) ;;
-    *) fail "$name: expected $dir/coordination.toml:$where:..., got: $err" ;;
+    "twofacets: $dir/coordination.toml:$where:"*) ;;
+    *) fail "$name: expected twofacets: $dir/coordination.toml:$where:..., got: $err" ;;
   esac
   [ -z "$(ls -A "$dir/out")" ] || fail "$name: wrote into --out: $(ls -A "$dir/out")"
 }

@@ -26,4 +26,4 @@ do for [k=1:n] {
 }
 set datafile separator whitespace
 plot for [k=1:n] rows(k) using 1:3:4 with filledcurves ls k notitle, \
-     for [k=1:n] rows(k) using 1:2 with lines lw 1.2 ls k title value('label'.k)
+     for [k=1:n] rows(k) using 1:2 with lines ls k lw 1.2 title value('label'.k)

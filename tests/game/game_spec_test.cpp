@@ -78,7 +78,7 @@ TEST(GameSpec, BadDataIsOneLineAtItsPlace) {
       {"switch_rounds = [41]", "switch_rounds = [41, 50]", 7, "one round fewer"},
       {"[[0.9, 0.1], [0.2, 0.8]]", "[[1.1, -0.1], [0.2, 0.8]]", 6, "a probability must lie in [0, 1]"},
       {"[[0.9, 0.1], [0.2, 0.8]]", "[[0.9, 0.2], [0.2, 0.8]]", 6, "must sum to 1"},
-      {"[[0.9, 0.1], [0.2, 0.8]]", "[[0.9, 0.1], [0.6667, 0.3333]]", 6, "same expected payoff"},
+      {"[[1.0, 0.0], [0.0, 2]]", "[[1.0, 0.0], [1.0, 0.0]]", 6, "same expected payoff"},
       {"run = 3", "run = 0", 9, "whole number from 1"},
       {"basis = \"greedy\"", "basis = \"outcome\"", 10, "expected action or greedy"},
       {"rounds = 100", "rounds = 100\nturns = 3", 3, "unknown key 'turns'"},

@@ -97,24 +97,21 @@ AgentResult fake(const GamePlan& plan, const std::string& name, double base, dou
 }
 
 // The engine's verdicts on per-seed values built to decide each way: DAE far below both plain
-// learners (G1, G2 reproduced), RBE equal to plain Q (G3 not reproduced: its interval holds 0).
+// learners (G1, G2 reproduced); RBE above plain Q, against G3's direction (not reproduced).
 TEST(GameClaims, TheEnginesVerdictsFollowThePerSeedValues) {
   const GamePlan plan = smallPlan();
   std::vector<AgentResult> results{fake(plan, "q_tmin0.05", 50, 1), fake(plan, "q_tmin1.5", 60, 1),
-                                   fake(plan, "dae", 20, 1), fake(plan, "rbe", 50, 1), fake(plan, "rbdae", 20, 1)};
+                                   fake(plan, "dae", 20, 1), fake(plan, "rbe", 60, 1), fake(plan, "rbdae", 20, 1)};
   const auto ev = evaluateGameClaims(plan, results, StudyOptions{2006, 1, 100}, std::string(64, '0'));
   ASSERT_EQ(ev.results.size(), 3u);
   EXPECT_EQ(ev.results[0].verdict, claims::Verdict::reproduced);
   EXPECT_NEAR(ev.results[0].effect, -30, 1e-9);
   EXPECT_EQ(ev.results[1].verdict, claims::Verdict::reproduced);
   EXPECT_EQ(ev.results[2].verdict, claims::Verdict::notReproduced);
-  EXPECT_EQ(ev.results[2].effect, 0);
+  EXPECT_NEAR(ev.results[2].effect, 10, 1e-9);
   // Holm over the three: each adjusted p at least its raw p.
   for (const auto& r : ev.results) EXPECT_GE(r.pAdjusted, r.test.p);
 }
-
-}  // namespace
-}  // namespace twofacets::game
 
 }  // namespace
 }  // namespace twofacets::game

@@ -15,6 +15,7 @@ const std::vector<Target>& targets() {
       {"sensitivity", fuzzSensitivity},
       {"robustness", fuzzRobustness},
       {"stochastic", fuzzStochastic},
+      {"game", fuzzGame},
       {"csv", fuzzCsv},
       {"csv_table", fuzzCsvTable},
       {"epochs", fuzzEpochs},

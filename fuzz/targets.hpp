@@ -31,6 +31,7 @@ int fuzzClaims(const std::uint8_t* data, std::size_t size);       // readClaimsF
 int fuzzSensitivity(const std::uint8_t* data, std::size_t size);  // loadSensitivityPlan
 int fuzzRobustness(const std::uint8_t* data, std::size_t size);   // loadRobustnessPlan
 int fuzzStochastic(const std::uint8_t* data, std::size_t size);   // loadStochasticPlan
+int fuzzGame(const std::uint8_t* data, std::size_t size);         // game::loadGame
 
 // Readers of the files the suite writes and reads back (fuzz/csv_targets.cpp). All but
 // fuzzSeal seal the input as its writer would, so the fuzzer gets past the hash.

@@ -11,6 +11,7 @@
 #include "fuzz/param_checks.hpp"
 #include "fuzz/targets.hpp"
 #include "fuzz/where.hpp"
+#include "game/game_spec.hpp"
 #include "run/plan.hpp"
 #include "study/robustness_plan.hpp"
 #include "study/sensitivity_plan.hpp"
@@ -150,6 +151,30 @@ int fuzzStochastic(const std::uint8_t* data, std::size_t size) {
     require(p->slips[i].value >= 0 && p->slips[i].value <= 1 && (i == 0 || p->slips[i].value > p->slips[i - 1].value),
             "a slip outside [0, 1] or out of order");
   require(p->quiet.first >= 1 && p->quiet.first <= p->quiet.last, "an empty quiet window");
+  return 0;
+}
+
+// The coordination game's file (W1): an accepted game has segments that tile 1..rounds, each
+// strategy two probabilities summing to 1, a strict best response, finite payoffs.
+int fuzzGame(const std::uint8_t* data, std::size_t size) {
+  const std::string path = scratchFile("game.toml", asText(data, size));
+  std::optional<game::GameSpec> g;
+  if (!accepts([&] { g = game::loadGame(path); })) return 0;
+  require(g->rounds >= 2 && !g->segments.empty() && g->segments.front().fromRound == 1 &&
+              g->segments.back().lastRound == g->rounds,
+          "segments that do not cover the rounds");
+  for (std::size_t j = 0; j < g->segments.size(); ++j) {
+    const auto& s = g->segments[j];
+    require(s.fromRound <= s.lastRound && (j == 0 || s.fromRound == g->segments[j - 1].lastRound + 1), "segments out of order");
+    require(s.strategy[0] >= 0 && s.strategy[0] <= 1 && s.strategy[1] >= 0 && s.strategy[1] <= 1 &&
+                std::fabs(s.strategy[0] + s.strategy[1] - 1) <= 1e-12,
+            "a strategy that is not a distribution");
+    const double e0 = g->payoff[0][0] * s.strategy[0] + g->payoff[0][1] * s.strategy[1];
+    const double e1 = g->payoff[1][0] * s.strategy[0] + g->payoff[1][1] * s.strategy[1];
+    require(s.bestResponse == 0 ? e0 > e1 : e1 > e0, "a best response that is not the strict best");
+  }
+  for (const auto& row : g->payoff) require(std::isfinite(row[0]) && std::isfinite(row[1]), "a payoff that is not finite");
+  require(g->recoordinationRun >= 1 && g->epochRounds >= 0 && g->epochRounds <= g->rounds, "a run or epoch out of range");
   return 0;
 }
 

@@ -1,5 +1,7 @@
 #include "game/tex.hpp"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
@@ -81,6 +83,18 @@ std::map<std::string, std::string> gameTexFiles(const GamePlan& plan, const std:
     for (std::size_t j = 1; j < plan.game.segments.size(); ++j)
       switchList += (switchList.empty() ? "" : ", ") + std::to_string(plan.game.segments[j].fromRound);
     out += define("game", "switch-rounds", switchList);
+    // The game's data the text describes: the opponent's first strategy's larger probability,
+    // the length of the segment after the first switch (a censored switch counts it), and the
+    // agent keys the game sets (A22).
+    const auto& opening = plan.game.segments.front().strategy;
+    out += define("game", "major", number(std::max(opening[0], opening[1])));
+    const Segment& second = plan.game.segments[plan.game.segments.size() > 1 ? 1 : 0];
+    out += define("game", "segment", std::to_string(second.lastRound - second.fromRound + 1));
+    for (const char* key : {"learning.gamma", "learning.rate_decay", "learning.rate_floor"}) {
+      const std::string name = std::string(key).substr(9);  // after "learning."
+      out += define("game", name, plan.game.agentOverlay.has(key) ? number(plan.game.agentOverlay.number(key))
+                                                                   : std::string("the preset's"));
+    }
 
     // Per agent, from seeds.csv: mean re-coordination over the switches, the share censored,
     // the payoff of the first segment, detections per seed.

@@ -18,6 +18,7 @@ set(corpus_sensitivity reproduce/sensitivity.toml tests/data/plans/tiny_sensitiv
 set(corpus_robustness reproduce/robustness.toml)
 set(corpus_stochastic reproduce/stochastic.toml)
 set(corpus_scale reproduce/scale.toml tests/data/plans/tiny_scale.toml)
+set(corpus_game spec/games/*.toml)
 set(corpus_csv ${results_csv} tests/data/golden/*.csv)
 set(corpus_csv_table ${results_csv} tests/data/golden/*.csv)
 set(corpus_epochs ${results_csv})

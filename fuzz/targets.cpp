@@ -16,6 +16,7 @@ const std::vector<Target>& targets() {
       {"robustness", fuzzRobustness},
       {"stochastic", fuzzStochastic},
       {"scale", fuzzScale},
+      {"game", fuzzGame},
       {"csv", fuzzCsv},
       {"csv_table", fuzzCsvTable},
       {"epochs", fuzzEpochs},

@@ -107,3 +107,11 @@ twofacets_script_test(reproduce_scale_test reproduce 600 reproduce/scale_test.sh
 twofacets_script_test(scale_cli_test unit 120 cli/scale_cli_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 # A25-A27 name keys of reproduce/scale.toml (tests/config/spec_register_test.cpp).
 target_compile_definitions(spec_register_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
+# The coordination game (issue 15 item 2): W1-W9, B1 and X1-X3 generalised to an action count,
+# the refusals of bad game data (exit 2, one line, nothing written) and the study end to end on
+# the plan's test_seeds.
+twofacets_area_tests(game unit game_spec game_play game_study)
+target_compile_definitions(game_study_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
+twofacets_area_tests(explore unit boltzmann_actions recency_actions)
+twofacets_script_test(game_cli_test unit 120 cli/game_cli_test.sh $<TARGET_FILE:twofacets> ${spec})
+twofacets_script_test(reproduce_game_test reproduce 300 reproduce/game_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro})

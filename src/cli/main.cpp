@@ -62,6 +62,8 @@ int dispatch(int argc, char** argv) {
   cli::Action verifyAction = cli::addVerify(app);
   cli::Action scale = cli::addScale(app, args);
   cli::Action scaleTex = cli::addScaleTex(app);
+  cli::Action gameAction = cli::addGame(app, args);  // issue 15 item 2
+  cli::Action gameTex = cli::addGameTex(app);
   cli::refuseEmptyValues(app);
   try {
     app.parse(argc, argv);
@@ -96,6 +98,8 @@ int dispatch(int argc, char** argv) {
   if (app.got_subcommand("verify")) return verifyAction();
   if (app.got_subcommand("scale")) return scale();
   if (app.got_subcommand("scale-tex")) return scaleTex();
+  if (app.got_subcommand("game")) return gameAction();
+  if (app.got_subcommand("game-tex")) return gameTex();
   return 2;
 }
 

@@ -170,6 +170,9 @@ int fuzzScale(const std::uint8_t* data, std::size_t size) {
     require(pr.cap >= 1 && pr.epochs >= 2 && pr.changeEpoch >= 2 && pr.changeEpoch <= pr.epochs, "a protocol out of range");
   }
   for (const auto& c : p->claims) require(c.agents.size() == 2 && !c.sides.empty(), "a claim without two agents or sides");
+  return 0;
+}
+
 // The coordination game's file (W1): an accepted game has segments that tile 1..rounds, each
 // strategy two probabilities summing to 1, a strict best response, finite payoffs.
 int fuzzGame(const std::uint8_t* data, std::size_t size) {

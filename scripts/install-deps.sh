@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Installs the Debian packages twofacets needs, only those missing; safe to run repeatedly.
-# Usage: scripts/install-deps.sh [build|report|fuzz]        install what the profile needs
-#        scripts/install-deps.sh --list [build|report|fuzz] print the profile's packages, one a line
+# Usage: scripts/install-deps.sh [build|report|fuzz|slurm]        install what the profile needs
+#        scripts/install-deps.sh --list [build|report|fuzz|slurm] print the profile's packages, one a line
 #   build  (default) compiler, CMake and the C++ libraries; enough for the tests but the report's
 #   report build plus gnuplot (cairolatex terminal), pdflatex with the packages report.tex
 #          loads, and pdftotext/pdftoppm for the report's tests
 #   fuzz   build plus clang-14 and its libFuzzer/sanitizer runtimes (make -f Makefile.paper fuzz);
 #          the sanitizer build (make ... sanitize) needs only build (g++ brings libasan, libubsan)
+#   slurm  build plus a one-node Slurm cluster's daemons and clients (slurmctld, slurmd, sbatch)
+#          and munge, for the cluster test (tests/slurm/slurm_test.sh, ctest label slurm)
 set -euo pipefail
 list=0
 if [ "${1:-}" = "--list" ]; then list=1; shift; fi
@@ -24,7 +26,9 @@ case $profile in
                  texlive-latex-extra texlive-fonts-recommended lmodern poppler-utils) ;;
   # llvm-14: llvm-symbolizer, so that a finding's stack names files and lines.
   fuzz) pkgs+=(clang-14 libclang-rt-14-dev llvm-14) ;;
-  *) echo "install-deps.sh: unknown profile '$profile' (build|report|fuzz)" >&2; exit 2 ;;
+  # slurm-wlm: slurmctld, slurmd and the clients (Debian 12: Slurm 22.05).
+  slurm) pkgs+=(slurm-wlm munge) ;;
+  *) echo "install-deps.sh: unknown profile '$profile' (build|report|fuzz|slurm)" >&2; exit 2 ;;
 esac
 if [ $list -eq 1 ]; then printf '%s\n' "${pkgs[@]}"; exit 0; fi
 missing=()

@@ -115,3 +115,8 @@ target_compile_definitions(game_study_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PR
 twofacets_area_tests(explore unit boltzmann_actions recency_actions)
 twofacets_script_test(game_cli_test unit 120 cli/game_cli_test.sh $<TARGET_FILE:twofacets> ${spec})
 twofacets_script_test(reproduce_game_test reproduce 300 reproduce/game_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro})
+# Slurm (issue 16): a one-node cluster of the test's own, reproduce/slurm/submit.sh's job arrays
+# and dependent jobs equal to a local run byte for byte, a shard cancelled mid-way and
+# resubmitted; skipped (77) only where the daemons are not installed and cannot be (not root).
+twofacets_script_test(slurm_test slurm 300 slurm/slurm_test.sh $<TARGET_FILE:twofacets> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_test PROPERTIES SKIP_RETURN_CODE 77)

@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
+#include "study/shard.hpp"
 #include "twofacets/version_info.hpp"
 
 namespace {
@@ -110,6 +111,9 @@ int main(int argc, char** argv) {
   std::set_terminate(onTerminate);
   try {
     return dispatch(argc, argv);
+  } catch (const twofacets::study::ShardFinished& s) {  // a study shard's part is done (O11)
+    std::fprintf(stderr, "%s\n", s.summary.c_str());
+    return 0;
   } catch (const twofacets::InputError& e) {
     report(e.what());
     return 2;

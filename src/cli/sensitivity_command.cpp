@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "claims/claims_file.hpp"
 #include "claims/root_seed.hpp"
@@ -13,6 +14,7 @@
 #include "cli/common_flags.hpp"
 #include "cli/study_flags.hpp"
 #include "core/error.hpp"
+#include "run/chunks.hpp"
 #include "study/sensitivity.hpp"
 
 namespace twofacets::cli {
@@ -46,6 +48,16 @@ study::StudyContext studyContext(const StudyFlags& f, const std::vector<std::str
   requireAtLeastOne(f.powerReplicates, "--power-replicates");
   ctx.powerReplicates = f.powerReplicates;
   ctx.argv = argv;
+  if (!f.shard.empty()) {
+    ctx.shard = std::make_shared<study::StudyShard>();
+    ctx.shard->shard = parseShard(f.shard, "--shard");
+    ctx.shard->command = argv.size() > 1 ? argv[1] : "study";
+    ctx.argv.clear();
+    for (std::size_t i = 0; i < argv.size(); ++i) {
+      if (argv[i] == "--shard") ++i;
+      else if (argv[i].rfind("--shard=", 0) != 0) ctx.argv.push_back(argv[i]);
+    }
+  }
   if (!std::filesystem::is_regular_file(f.plan)) throw InputError("--plan " + f.plan + ": cannot open file");
   return ctx;
 }
@@ -60,6 +72,9 @@ void addStudyFlags(CLI::App* cmd, StudyFlags& f, const char* planHelp) {
   addThreadsFlag(cmd, f.threads);
   addSpecFlag(cmd, f.spec);
   addPowerReplicatesFlag(cmd, f.powerReplicates);
+  cmd->add_option("--shard", f.shard,
+                  "Compute only the points i, i+N, i+2N, ... in the study's order and stop where the rest need their "
+                  "results; the same command without --shard then finishes the study (0 <= i < N)");
 }
 
 Action addSensitivity(CLI::App& app, const std::vector<std::string>& argv) {

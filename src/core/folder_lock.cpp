@@ -45,6 +45,19 @@ FolderLock FolderLock::take(const std::string& folder, std::string_view name, Mo
   return FolderLock(fd, std::move(path));
 }
 
+std::optional<FolderLock> FolderLock::tryTake(const std::string& folder, std::string_view name, Mode mode) {
+  std::string path = lockPath(folder, name);
+  const int fd = openLockFile(path);
+  while (::flock(fd, lockFlags(mode) | LOCK_NB) != 0) {
+    const int err = errno;
+    if (err == EINTR) continue;
+    ::close(fd);
+    if (err == EWOULDBLOCK) return std::nullopt;
+    throw ResourceError(path + ": cannot lock: " + std::strerror(err));
+  }
+  return FolderLock(fd, std::move(path));
+}
+
 FolderLock FolderLock::wait(const std::string& folder, std::string_view name, Mode mode) {
   std::string path = lockPath(folder, name);
   const int fd = openLockFile(path);

@@ -2,6 +2,7 @@
 // O8 (spec/algorithms.md): advisory locks (flock(2)) on a file in a folder. The kernel drops a
 // lock when its holder ends, however it ends (kill -9, a lost node's process), so a lock never
 // outlives the process that took it and there is nothing to clean up after a crash.
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -14,6 +15,9 @@ class FolderLock {
   // Takes the lock now or throws ResourceError "<busy> (<lock file> is held)". The folder must
   // exist; the lock file, FOLDER/.twofacets-NAME.lock, is created if missing and left in place.
   static FolderLock take(const std::string& folder, std::string_view name, Mode mode, const std::string& busy);
+  // Takes the lock now, or nullopt when another holds it (a study shard leaves a point that
+  // another shard is computing, O11).
+  static std::optional<FolderLock> tryTake(const std::string& folder, std::string_view name, Mode mode);
   // Waits for the lock: for critical sections that last milliseconds.
   static FolderLock wait(const std::string& folder, std::string_view name, Mode mode);
 

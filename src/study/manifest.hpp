@@ -13,7 +13,8 @@
 
 namespace twofacets::study {
 
-// tool, version, git_commit, command, threads.
+// tool, version, git_commit, command, threads. For the study's own manifest, so in a shard it
+// throws ShardFinished (the tables are the finishing pass's, O11).
 nlohmann::ordered_json manifestHead(const StudyContext& ctx);
 // The head, then the study's name, its plan, the figures plan and the claims file (each with its
 // SHA-256), the seeds, the root seed and the power replicates.
@@ -23,6 +24,12 @@ nlohmann::ordered_json studyManifest(const StudyContext& ctx, const std::string&
 // Creates OUT and takes its study lock for the study's life (O8): two studies writing points
 // into one folder at once would each trust the other's half-written point.
 FolderLock lockStudyFolder(const std::string& out);
+// The same for a study that shards (O11): without --shard as above; for shard i/N the study lock
+// shared (shards run side by side; the finishing pass, exclusive, waits for none of them and is
+// refused while one runs) and OUT/.twofacets-study-shard-<i>-of-<N>.lock exclusive (the same
+// shard twice is refused; that lock is kept in ctx.shard). A shard refuses to compute a point
+// without it.
+FolderLock lockStudyFolder(const StudyContext& ctx, const std::string& out);
 
 // The study's tables and its manifest in OUT, all new or all as they were (core/staged_files.hpp):
 // each table sealed (core/seal.hpp) with studyInputs(manifest), whose "outputs" records their

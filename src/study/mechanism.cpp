@@ -198,7 +198,8 @@ GridPoint runGridPoint(const StudyContext& ctx, const MechanismPlan& plan, const
   const PointOutcome outcome = runPoint(ctx, p, index, total, reporter);
   g.rows = outcome.rows;
   g.counts = countVerdicts(g.rows);
-  g.pairs = outcome.computed ? collected : readPointTable(folder + "/mechanism.csv");
+  // A point left to another shard has no table yet; the shard writes nothing from it (O11).
+  g.pairs = outcome.computed || outcome.deferred ? collected : readPointTable(folder + "/mechanism.csv");
   return g;
 }
 
@@ -272,7 +273,7 @@ MechanismResult runMechanism(const StudyContext& ctx, const MechanismPlan& plan,
   if (fresh.first <= ctx.seeds.last && ctx.seeds.first <= fresh.last)
     throw InputError(plan.confirmWhere + ": the confirmation seeds " + seedsText(fresh) + " overlap the study's seeds " +
                      seedsText(ctx.seeds));
-  const FolderLock alone = lockStudyFolder(out);
+  const FolderLock alone = lockStudyFolder(ctx, out);
   StudyContext c = ctx;
   c.powerReplicates = plan.powerReplicates;
   const claims::ClaimsFile claims = withBootstrap(claimsIn, plan.bootstrap);
@@ -294,6 +295,7 @@ MechanismResult runMechanism(const StudyContext& ctx, const MechanismPlan& plan,
       for (auto& g : result.grid) g.defaults = g.floor.value == base.agent.temperature.floor && g.gamma.value == base.agent.gamma;
       break;
     }
+  awaitEarlierPoints(c);  // the confirmation's point is chosen from the grid's results (O11)
   result.paperLike = mostPaperLike(result.grid);
   const GridPoint& chosen = result.grid[result.paperLike];
   StudyContext confirm = c;

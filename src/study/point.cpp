@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -22,6 +23,7 @@
 #include "run/output.hpp"
 #include "study/csv.hpp"
 #include "study/manifest.hpp"
+#include "study/shard.hpp"
 #include "twofacets/version_info.hpp"
 
 namespace twofacets::study {
@@ -127,9 +129,8 @@ void createFolder(const std::string& folder) {
   if (ec || !fs::is_directory(folder)) throw InputError("--out: cannot create the folder " + folder);
 }
 
-}  // namespace
-
-ordered_json manifestHead(const StudyContext& ctx) {
+// A point's manifest starts like the study's, in a shard too.
+ordered_json pointManifestHead(const StudyContext& ctx) {
   ordered_json m;
   m["tool"] = "twofacets";
   m["version"] = build::kVersion;
@@ -137,6 +138,46 @@ ordered_json manifestHead(const StudyContext& ctx) {
   m["command"] = ctx.argv;
   m["threads"] = ctx.threads;
   return m;
+}
+
+std::string shardText(const Shard& s) { return std::to_string(s.index) + "/" + std::to_string(s.count); }
+
+// How far a shard got: its closing line on stderr (exit 0).
+ShardFinished shardFinished(const StudyShard& s, const std::string& where) {
+  return {s.command + " --shard " + shardText(s.shard) + ": points: " + std::to_string(s.computed) + " computed, " +
+          std::to_string(s.found) + " found complete, " + std::to_string(s.left) + " left to other shards; stopped " +
+          where + " (the same command without --shard finishes the study, spec/algorithms.md O11)"};
+}
+
+// Every claim inconclusive, numbers nan: what a study may count for a point another shard computes.
+std::vector<ClaimRow> placeholderRows(const claims::ClaimsFile& file) {
+  std::vector<ClaimRow> rows;
+  const std::string verdict = claims::verdictName(claims::Verdict::inconclusive);
+  for (const auto& c : file.claims) rows.push_back({c.id, verdict, "nan", "nan", "nan", "nan", "nan"});
+  return rows;
+}
+
+}  // namespace
+
+ordered_json manifestHead(const StudyContext& ctx) {
+  if (ctx.shard) throw shardFinished(*ctx.shard, "before the study's tables");
+  return pointManifestHead(ctx);
+}
+
+void awaitEarlierPoints(const StudyContext& ctx) {
+  if (ctx.shard && ctx.shard->left > 0) throw shardFinished(*ctx.shard, "where the study needs every earlier point");
+}
+
+FolderLock lockStudyFolder(const StudyContext& ctx, const std::string& out) {
+  if (!ctx.shard) return lockStudyFolder(out);
+  createFolder(out);
+  const Shard& s = ctx.shard->shard;
+  FolderLock study = FolderLock::take(out, "study", FolderLock::Mode::shared,
+                                      out + ": a study without --shard is writing into this folder; wait for it");
+  ctx.shard->shardLock = FolderLock::take(
+      out, "study-shard-" + std::to_string(s.index) + "-of-" + std::to_string(s.count), FolderLock::Mode::exclusive,
+      out + ": shard " + shardText(s) + " of this study is already running into this folder");
+  return study;
 }
 
 FolderLock lockStudyFolder(const std::string& out) {
@@ -223,13 +264,37 @@ PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const 
   requirePairsOfClaims(point.claims, planPairs, ctx.plan.file);
   const ordered_json inputs = inputsJson(ctx, point, pairs);
   const std::string csvPath = point.folder + "/claims.csv";
-  if (reusable(point.folder, inputs)) return {readClaimRows(csvPath), false};
+  // O11: numbered whether or not it is complete, so that every shard numbers alike.
+  StudyShard* shard = ctx.shard.get();
+  const bool mine = !shard || shard->shard.takes(shard->next++);
+  if (reusable(point.folder, inputs)) {
+    if (shard) ++shard->found;
+    return {readClaimRows(csvPath), false};
+  }
+  std::optional<FolderLock> pointLock;
+  if (shard && mine) {
+    if (!shard->shardLock)
+      throw InputError(point.folder + ": this study takes its folder lock without its context (lockStudyFolder(out)); "
+                       "it cannot run as a shard");
+    createFolder(point.folder);
+    // Another process computing it (a shard of another count): leave it, and trust it once complete.
+    pointLock = FolderLock::tryTake(point.folder, "point", FolderLock::Mode::exclusive);
+    if (pointLock && reusable(point.folder, inputs)) {
+      ++shard->found;
+      return {readClaimRows(csvPath), false};
+    }
+  }
+  if (shard && !pointLock) {
+    ++shard->left;
+    return {placeholderRows(point.claims), false, true};
+  }
   createFolder(point.folder);
   std::error_code ec;
   fs::remove(point.folder + "/manifest.json", ec);  // the outputs below are not this manifest's
   for (const auto& other : point.reuseFrom)
     if (other != point.folder && reusable(other, inputs)) {
       copyPoint(other, point.folder, point.name);
+      if (shard) ++shard->computed;
       return {readClaimRows(csvPath), false};
     }
 
@@ -267,12 +332,13 @@ PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const 
       outputs[name] = sha256Hex(content);
     }
 
-  ordered_json m = manifestHead(ctx);
+  ordered_json m = pointManifestHead(ctx);
   m["point"] = point.name;
   m["note"] = "per-seed results were kept in memory only (no epochs.csv); inputs are compared on resume";
   m["inputs"] = inputs;
   m["outputs"] = outputs;
   writeFileAtomic(point.folder + "/manifest.json", sealJson(std::move(m)));
+  if (shard) ++shard->computed;
   return {readClaimRows(csvPath), true};
 }
 
@@ -317,7 +383,10 @@ PointOutcome runPoint(const StudyContext& ctx, const PointSpec& point, std::size
     std::snprintf(text, sizeof text, "[%zu/%zu] %s: %d reproduced, %d not reproduced, %d inconclusive (", index + 1,
                   total, point.name.c_str(), c.reproduced, c.notReproduced, c.inconclusive);
     std::string line = text;
-    if (out.computed) {
+    if (out.deferred) {
+      std::snprintf(text, sizeof text, "[%zu/%zu] %s: left to another shard", index + 1, total, point.name.c_str());
+      line = text;
+    } else if (out.computed) {
       std::snprintf(text, sizeof text, "computed in %.1f s)", seconds);
       line += text;
     } else {

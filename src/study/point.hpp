@@ -6,6 +6,7 @@
 // FOLDER/manifest.json. No epochs.csv is written: a point's results live only in memory.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "config/spec.hpp"
 #include "run/plan.hpp"
 #include "run/sweep.hpp"
+#include "study/shard.hpp"
 
 namespace twofacets::study {
 
@@ -26,7 +28,8 @@ struct StudyContext {
   int threads = 1;
   std::uint64_t rootSeed = 0;       // spec/run.toml, for the claims' bootstrap and power streams
   std::size_t powerReplicates = 2000;
-  std::vector<std::string> argv;    // recorded in manifests, not compared
+  std::vector<std::string> argv;    // recorded in manifests, not compared (without --shard, O11)
+  std::shared_ptr<StudyShard> shard;  // null: the whole study (and its tables) in this process
 };
 
 // One point: where it is written, its overrides, the claims (possibly with substituted
@@ -73,7 +76,17 @@ using PointProgressFn = std::function<void(std::size_t, std::size_t, std::uint64
 struct PointOutcome {
   std::vector<ClaimRow> rows;
   bool computed = false;  // false: the folder already held it under the same inputs
+  // A shard's point left to another shard (O11): rows are placeholders (every claim
+  // inconclusive, numbers nan), the folder holds nothing, and the study may only count them
+  // until its next awaitEarlierPoints or its tables' manifest, where the shard stops.
+  bool deferred = false;
 };
+
+// A study calls this before the first point whose inputs depend on earlier points' results (the
+// sensitivity search, the mechanism's confirmation). Without --shard it does nothing; in a shard
+// that left points to other shards it ends the shard's part (throws ShardFinished), since what
+// follows would be chosen from placeholders.
+void awaitEarlierPoints(const StudyContext& ctx);
 
 // Resolves every pair of the plan under `sets` (unknown keys, bad values and bad maze files
 // throw InputError at once, before anything runs).

@@ -145,7 +145,7 @@ std::vector<ClaimShare> claimShares(const std::vector<TripleResult>& triples, do
 RobustnessResult runRobustness(const StudyContext& ctx, const RobustnessPlan& plan, const GeneratorSpec& generator,
                                const claims::ClaimsFile& claims, std::uint64_t triples, const std::string& out,
                                const StudyReporter& reporter) {
-  const FolderLock alone = lockStudyFolder(out);
+  const FolderLock alone = lockStudyFolder(ctx, out);
   const auto scenarios = scenarioMazes(ctx);
   RobustnessResult result;
   const std::size_t total = triples + 1;

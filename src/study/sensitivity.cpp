@@ -83,7 +83,7 @@ SensitivityResult runSensitivity(const StudyContext& ctx, const SensitivityPlan&
   if (confirmSeeds.first <= ctx.seeds.last && ctx.seeds.first <= confirmSeeds.last)
     throw InputError(plan.confirm.where + ": the confirmation seeds " + seedText(confirmSeeds) +
                      " overlap the exploratory seeds " + seedText(ctx.seeds) + " (Y1a: they must be disjoint)");
-  const FolderLock alone = lockStudyFolder(out);
+  const FolderLock alone = lockStudyFolder(ctx, out);
   SensitivityResult result;
   result.confirmSeeds = confirmSeeds;
   const std::size_t total = plan.readings.size() + 2;
@@ -114,7 +114,8 @@ SensitivityResult runSensitivity(const StudyContext& ctx, const SensitivityPlan&
     result.rows.push_back(makeRow(reading.id, reading.ambiguity, reading.label, reading.sets,
                                   point(out + "/" + reading.id, reading.id, reading.sets, index++, total)));
 
-  // The search (Y1). result.rows[i + 1] is plan.readings[i].
+  // The search (Y1). result.rows[i + 1] is plan.readings[i]. Each step depends on the last (O11).
+  awaitEarlierPoints(ctx);
   const int base = result.rows.front().counts.reproduced;
   std::vector<std::size_t> candidates;
   for (std::size_t i = 0; i < plan.readings.size(); ++i)
@@ -131,6 +132,7 @@ SensitivityResult runSensitivity(const StudyContext& ctx, const SensitivityPlan&
                              true, "the candidate that alone reproduces the most claims"});
   }
   for (std::size_t c = 1; c < candidates.size(); ++c) {
+    awaitEarlierPoints(ctx);
     const auto& reading = plan.readings[candidates[c]];
     const auto current = combinedSets(plan, chosen);
     if (sharesKey(current, reading.sets)) {
@@ -151,6 +153,7 @@ SensitivityResult runSensitivity(const StudyContext& ctx, const SensitivityPlan&
       bestCount = count;
     }
   }
+  awaitEarlierPoints(ctx);
   const auto bestSets = combinedSets(plan, chosen);
   result.rows.push_back(makeRow("best", combinedAmbiguities(plan, chosen),
                                 "post hoc: the combination that reproduced the most claims (exploratory)", bestSets,

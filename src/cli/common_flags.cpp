@@ -152,4 +152,13 @@ ResultsInputs resolveResultsFlags(const ResultsFlags& f, std::size_t count, cons
   return in;
 }
 
+std::vector<std::string> withoutShardFlag(const std::vector<std::string>& argv) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < argv.size(); ++i) {
+    if (argv[i] == "--shard") ++i;
+    else if (argv[i].rfind("--shard=", 0) != 0) out.push_back(argv[i]);
+  }
+  return out;
+}
+
 }  // namespace twofacets::cli

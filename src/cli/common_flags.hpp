@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 #include <type_traits>
 
 #include "claims/claim.hpp"
@@ -81,6 +82,11 @@ void addPowerReplicatesFlag(CLI::App* cmd, std::size_t& replicates);
 
 // A count that must be positive: "FLAG: must be >= 1".
 void requireAtLeastOne(std::size_t value, const std::string& flag);
+
+// argv without `--shard X` / `--shard=X`: what the manifests of a sweep or a study record, since
+// the shard decides which process computes a chunk or point, never what it holds (O11), and a
+// pair's manifest is written by whichever shard comes first.
+std::vector<std::string> withoutShardFlag(const std::vector<std::string>& argv);
 
 // Creates the folder of an output file if missing: "FLAG FILE: cannot create the folder P".
 void createParentFolder(const std::string& file, const std::string& flag);

@@ -52,11 +52,7 @@ study::StudyContext studyContext(const StudyFlags& f, const std::vector<std::str
     ctx.shard = std::make_shared<study::StudyShard>();
     ctx.shard->shard = parseShard(f.shard, "--shard");
     ctx.shard->command = argv.size() > 1 ? argv[1] : "study";
-    ctx.argv.clear();
-    for (std::size_t i = 0; i < argv.size(); ++i) {
-      if (argv[i] == "--shard") ++i;
-      else if (argv[i].rfind("--shard=", 0) != 0) ctx.argv.push_back(argv[i]);
-    }
+    ctx.argv = withoutShardFlag(argv);
   }
   if (!std::filesystem::is_regular_file(f.plan)) throw InputError("--plan " + f.plan + ": cannot open file");
   return ctx;

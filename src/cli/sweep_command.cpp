@@ -84,7 +84,7 @@ Action addSweep(CLI::App& app, const std::vector<std::string>& argv) {
     s.shard = parseShard(o->shard, "--shard");
     s.threads = threads;
     s.sets = o->sets;
-    s.argv = argv;
+    s.argv = withoutShardFlag(argv);
     s.stopAfterChunks = o->stopAfterChunks;
 
     const bool tty = ::isatty(2) != 0;

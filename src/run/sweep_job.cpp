@@ -118,8 +118,7 @@ std::string sweepManifestJson(const Plan& plan, const SweepOptions& o, const Run
   auto j = manifestDocument(config, o.seeds, o.threads, o.argv);
   j["plan"] = {{"file", plan.file},
                {"sha256", sha256File(plan.file, kSpecFileLimit)},
-               {"chunk_seeds", plan.chunkSeeds},
-               {"shard", std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count)}};
+               {"chunk_seeds", plan.chunkSeeds}};  // no shard: every shard writes this same manifest (O11)
   return sealJson(std::move(j));
 }
 

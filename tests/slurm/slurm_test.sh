@@ -42,6 +42,7 @@ cleanup() {
   else rm -rf "$T"; fi
 }
 trap cleanup EXIT
+trap 'exit 1' TERM INT  # ctest's timeout: the EXIT trap still stops the daemons
 
 # --- the cluster: munged with a key of its own, slurmctld and slurmd in the foreground --------
 M=$T/munge
@@ -92,6 +93,7 @@ JobAcctGatherType=jobacct_gather/none
 JobCompType=jobcomp/none
 ReturnToService=2
 MinJobAge=600
+KillWait=5
 NodeName=$HOST NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
 PartitionName=test Nodes=$HOST Default=YES MaxTime=INFINITE State=UP
 EOF
@@ -183,8 +185,10 @@ for k in 0 1 2; do
   grep -q 'points: ' "$T/cluster/logs/twofacets-shard-${se_array}_$k.out" ||
     fail "sensitivity shard $k did not end with its summary line"
 done
-[ "$computed" -eq 4 ] && [ "$found" -ge 4 ] && ok "sensitivity: the shards computed the 4 one-at-a-time points, the finishing job found them" ||
-  fail "sensitivity: $computed points computed by shards (expected 4), $found found by the finishing job"
+# (A shard that finds every earlier point complete goes on past the study's wait, O11, so the
+# shards may compute more than the 4.)
+[ "$computed" -ge 4 ] && [ "$found" -ge 4 ] && ok "sensitivity: the shards computed $computed points (the 4 one-at-a-time ones at least), the finishing job found $found" ||
+  fail "sensitivity: $computed points computed by shards (expected >= 4), $found found by the finishing job"
 compare cluster
 
 # --- a shard stopped by the scheduler mid-way, resubmitted --------------------------------
@@ -203,6 +207,8 @@ scontrol suspend "${k_array}_0" || fail "scontrol suspend ${k_array}_0"
   fail "shard 0 had finished before it was stopped; the test did not kill it mid-way"
 scancel "${k_array}_0"
 states=$(wait_jobs "$k_array" "$k_finish") || die "jobs still queued 120 s after the cancel"
+# The job is gone from the queue before its process is (KillWait); its shard lock says when.
+for _ in $(seq 200); do flock -n "$S/.twofacets-study-shard-0-of-2.lock" true && break; sleep 0.1; done
 echo "$states" | grep -q "^$k_finish JobState=CANCELLED" && ok "the finishing job was cancelled with the shard (--kill-on-invalid-dep)" ||
   fail "finishing job after the cancelled shard: $(echo "$states" | paste -sd';')"
 [ -e "$S/readings.csv" ] && fail "the study's tables were written although a shard was cancelled"

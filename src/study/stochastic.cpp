@@ -146,9 +146,11 @@ SlipPoint runSlipPoint(const StudyContext& ctx, const StochasticPlan& plan, cons
   const PointOutcome outcome = runPoint(ctx, p, index, total, reporter);
   sp.rows = outcome.rows;
   sp.counts = countVerdicts(sp.rows);
-  const auto got = outcome.computed ? computed : readAlarms(folder + "/alarms.csv");
+  // A point left to another shard (O11) has no files yet; a shard writes nothing from it.
+  const bool here = outcome.computed || outcome.deferred;
+  const auto got = here ? computed : readAlarms(folder + "/alarms.csv");
   alarms.insert(alarms.end(), got.begin(), got.end());
-  if (outcome.computed) {
+  if (here) {
     curves += pointCurves;
   } else {
     for (const auto& r : readTable(folder + "/curves.csv", kSlipCurvesHeader)) {
@@ -214,7 +216,7 @@ AlarmRow alarmRow(const std::vector<QuietSeed>& agent, const std::vector<QuietSe
 
 StochasticResult runStochastic(const StudyContext& ctx, const StochasticPlan& plan, const claims::ClaimsFile& claimsIn,
                                const std::string& out, const StudyReporter& reporter) {
-  const FolderLock alone = lockStudyFolder(out);
+  const FolderLock alone = lockStudyFolder(ctx, out);  // shards share it (O11)
   StudyContext c = ctx;
   c.powerReplicates = plan.powerReplicates;
   const claims::ClaimsFile claims = withBootstrap(claimsIn, plan.bootstrap);

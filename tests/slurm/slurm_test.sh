@@ -32,11 +32,19 @@ chmod 0711 "$T"  # munged (user munge) must reach its folder inside
 PIDS=()
 cleanup() {
   # Our jobs first (the daemons must be up to cancel them), then the daemons, newest first.
-  [ -f "$T/slurm.conf" ] && SLURM_CONF=$T/slurm.conf timeout 10 scancel --user=root >/dev/null 2>&1
+  if [ -f "$T/slurm.conf" ]; then
+    SLURM_CONF=$T/slurm.conf timeout 10 scancel --user=root --full --signal=KILL >/dev/null 2>&1
+    SLURM_CONF=$T/slurm.conf timeout 10 scancel --user=root >/dev/null 2>&1
+    for _ in $(seq 50); do [ -z "$(SLURM_CONF=$T/slurm.conf squeue -h 2>/dev/null)" ] && break; sleep 0.2; done
+  fi
   for ((k = ${#PIDS[@]} - 1; k >= 0; k--)); do kill "${PIDS[k]}" 2>/dev/null; done
   for p in "${PIDS[@]}"; do
     for _ in $(seq 50); do kill -0 "$p" 2>/dev/null || break; sleep 0.1; done
     kill -9 "$p" 2>/dev/null
+  done
+  # Anything our cluster started and left (a job step whose slurmd is gone) works in our folder.
+  for d in /proc/[0-9]*; do
+    case $(readlink "$d/cwd" 2>/dev/null) in "$T" | "$T"/*) kill -9 "${d#/proc/}" 2>/dev/null ;; esac
   done
   if [ "$fails" -ne 0 ] || [ -n "${KEEP:-}" ]; then echo "kept $T (logs in $T/log, job logs in $T/*/logs)"
   else rm -rf "$T"; fi
@@ -202,13 +210,19 @@ until [ -s "$S/default/manifest.json" ]; do
   [ $SECONDS -lt $deadline ] || die "shard 0 wrote no point in 60 s"
   sleep 0.05
 done
-scontrol suspend "${k_array}_0" || fail "scontrol suspend ${k_array}_0"
+scontrol suspend "${k_array}_0" || fail "scontrol suspend ${k_array}_0"  # no race with the check below
 [ ! -e "$S/A4-w0.1/manifest.json" ] && ok "shard 0 stopped mid-way (its first point complete, its second not)" ||
   fail "shard 0 had finished before it was stopped; the test did not kill it mid-way"
+# SIGKILL, which a stopped process cannot defer (a plain scancel of a suspended task leaves it
+# stopped), to every step of the task, the batch script included: the scheduler's hard kill.
+scancel --full --signal=KILL "${k_array}_0"
 scancel "${k_array}_0"
 states=$(wait_jobs "$k_array" "$k_finish") || die "jobs still queued 120 s after the cancel"
 # The job is gone from the queue before its process is (KillWait); its shard lock says when.
-for _ in $(seq 200); do flock -n "$S/.twofacets-study-shard-0-of-2.lock" true && break; sleep 0.1; done
+gone=0
+for _ in $(seq 200); do flock -n "$S/.twofacets-study-shard-0-of-2.lock" true && { gone=1; break; }; sleep 0.1; done
+[ $gone -eq 1 ] && ok "the cancelled task's process ended (its shard lock is free)" ||
+  fail "the cancelled task's process still holds its shard lock 20 s after the cancel"
 echo "$states" | grep -q "^$k_finish JobState=CANCELLED" && ok "the finishing job was cancelled with the shard (--kill-on-invalid-dep)" ||
   fail "finishing job after the cancelled shard: $(echo "$states" | paste -sd';')"
 [ -e "$S/readings.csv" ] && fail "the study's tables were written although a shard was cancelled"

@@ -3,7 +3,7 @@
 # (munged, slurmctld, slurmd in a temporary folder, never /etc/slurm), a sweep and the
 # sensitivity study submitted with reproduce/slurm/submit.sh as job arrays with the dependent
 # merge / finishing job, every result file compared byte for byte with the same commands run on
-# one machine; then a study shard stopped mid-way by the scheduler (scancel), its finishing job
+# one machine; then a study shard killed mid-way (SIGKILL while suspended, then cancelled), its finishing job
 # cancelled by --kill-on-invalid-dep, the submission repeated, and again nothing differs;
 # a third submission of the finished work changes no byte. Stops the daemons it started, by PID.
 # Usage: slurm_test.sh TWOFACETS REPO_DIR
@@ -173,13 +173,17 @@ CLUSTER_START=$SECONDS
 read -r sw_array sw_finish < <(submit cluster 3 "${SWEEP[@]}")
 read -r se_array se_finish < <(submit cluster 3 "${SENS[@]}")
 [ -n "$sw_finish" ] && [ -n "$se_finish" ] || die "submit.sh printed no job ids: $(tail -3 "$T/log/submit.err")"
-dep=$(scontrol -o show job "$sw_finish" | grep -o 'Dependency=[^ ]*')
-case $dep in *"afterok:${sw_array}_*"*) ok "the merge job waits on the array: $dep" ;;
-  *) fail "the merge job's dependency: '$dep'" ;; esac
 states=$(wait_jobs "$sw_array" "$sw_finish" "$se_array" "$se_finish") || die "jobs still queued after 120 s"
 CLUSTER_S=$((SECONDS - CLUSTER_START))
 [ "$(echo "$states" | grep -vc 'JobState=COMPLETED$')" -eq 0 ] && ok "every job completed: $(echo "$states" | paste -sd';')" ||
   fail "job states: $(echo "$states" | paste -sd';')"
+# afterok: the merge started only once every shard had ended (the array may be over before a
+# look at the pending job's Dependency field, so the record's times are compared).
+last_end=$(scontrol -o show job "$sw_array" | grep -o 'EndTime=[^ ]*' | cut -d= -f2 | sort | tail -1)
+merge_start=$(scontrol -o show job "$sw_finish" | grep -o 'StartTime=[^ ]*' | cut -d= -f2)
+[ -n "$last_end" ] && [ "$(printf '%s\n' "$last_end" "$merge_start" | sort | tail -1)" = "$merge_start" ] &&
+  ok "the merge job started ($merge_start) after the last shard ended ($last_end)" ||
+  fail "merge started $merge_start, last shard ended $last_end"
 for k in 0 1 2; do
   [ -s "$T/cluster/logs/twofacets-shard-${sw_array}_$k.out" ] || fail "no log twofacets-shard-${sw_array}_$k.out"
 done
@@ -210,12 +214,32 @@ until [ -s "$S/default/manifest.json" ]; do
   [ $SECONDS -lt $deadline ] || die "shard 0 wrote no point in 60 s"
   sleep 0.05
 done
-scontrol suspend "${k_array}_0" || fail "scontrol suspend ${k_array}_0"  # no race with the check below
+# The task's process (shard.sbatch execs twofacets): the one working in this tree as shard 0/2.
+shard_pid() {
+  local d
+  for d in /proc/[0-9]*; do
+    [ "$(readlink "$d/cwd" 2>/dev/null)" = "$T/kill" ] || continue
+    tr '\0' ' ' <"$d/cmdline" 2>/dev/null | grep -q -- '--shard 0/2' && echo "${d#/proc/}"
+  done
+}
+scontrol suspend "${k_array}_0" || fail "scontrol suspend ${k_array}_0"
+pid= pstate=
+for _ in $(seq 100); do  # suspend acts on the node a moment after scontrol returns
+  pid=$(shard_pid | head -1)
+  [ -n "$pid" ] && pstate=$(awk '{print $3}' "/proc/$pid/stat" 2>/dev/null) && [ "$pstate" = T ] && break
+  sleep 0.05
+done
+[ "$pstate" = T ] || die "shard 0's process (pid '$pid') is not stopped after scontrol suspend (state '$pstate')"
+dep=$(scontrol -o show job "$k_finish" | grep -o 'Dependency=[^ ]*')
+case $dep in *"afterok:${k_array}_*"*) ok "the finishing job waits on the array: $dep" ;;
+  *) fail "the finishing job's dependency while a shard runs: '$dep'" ;; esac
 [ ! -e "$S/A4-w0.1/manifest.json" ] && ok "shard 0 stopped mid-way (its first point complete, its second not)" ||
   fail "shard 0 had finished before it was stopped; the test did not kill it mid-way"
-# SIGKILL, which a stopped process cannot defer (a plain scancel of a suspended task leaves it
-# stopped), to every step of the task, the batch script included: the scheduler's hard kill.
-scancel --full --signal=KILL "${k_array}_0"
+# SIGKILL, as the scheduler sends at a time limit once KillWait is over or as a lost node does;
+# Slurm does not deliver signals to a suspended task, so the test sends it, then resumes and
+# cancels the task so that the scheduler records it as ended.
+kill -9 "$pid"
+scontrol resume "${k_array}_0" 2>/dev/null
 scancel "${k_array}_0"
 states=$(wait_jobs "$k_array" "$k_finish") || die "jobs still queued 120 s after the cancel"
 # The job is gone from the queue before its process is (KillWait); its shard lock says when.

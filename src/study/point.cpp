@@ -97,13 +97,13 @@ ordered_json inputsJson(const StudyContext& ctx, const PointSpec& point, const s
 std::string readText(const std::string& path) { return readFileIfPresent(path).value_or(std::string()); }
 
 // True when FOLDER holds a complete point (manifest written last, outputs' hashes recorded)
-// under the same inputs.
+// under the same inputs (under any inputs when `inputs` is null).
 bool reusable(const std::string& folder, const ordered_json& inputs) {
   const std::string text = readText(folder + "/manifest.json");
   if (text.empty()) return false;
   try {
     const auto m = unsealJson(text, folder + "/manifest.json");
-    if (m.at("inputs") != inputs) return false;
+    if (!inputs.is_null() && m.at("inputs") != inputs) return false;
     for (const auto& [file, sha] : m.at("outputs").items())
       if (!fs::exists(folder + "/" + file) || sha256File(folder + "/" + file) != sha.get<std::string>()) return false;
     return true;
@@ -267,6 +267,7 @@ PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const 
   // O11: numbered whether or not it is complete, so that every shard numbers alike.
   StudyShard* shard = ctx.shard.get();
   const bool mine = !shard || shard->shard.takes(shard->next++);
+  if (shard) shard->inputsOf[point.folder] = inputs.dump();
   if (reusable(point.folder, inputs)) {
     if (shard) ++shard->found;
     return {readClaimRows(csvPath), false};
@@ -284,6 +285,15 @@ PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const 
       return {readClaimRows(csvPath), false};
     }
   }
+  // Copied or computed, a point's claims.json differs (it names its folder). The unsharded run
+  // copies it from an earlier point of the same inputs, which it has finished; a shard waits for
+  // that point (every point the study asked for before, this process has seen, and their inputs).
+  const auto mayBeCopiedFrom = [&](const std::string& f) {
+    if (f == point.folder) return false;
+    const auto seen = shard->inputsOf.find(f);
+    return (seen == shard->inputsOf.end() || seen->second == inputs.dump()) && !reusable(f, ordered_json());
+  };
+  if (shard && pointLock && std::any_of(point.reuseFrom.begin(), point.reuseFrom.end(), mayBeCopiedFrom)) pointLock.reset();
   if (shard && !pointLock) {
     ++shard->left;
     return {placeholderRows(point.claims), false, true};

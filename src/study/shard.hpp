@@ -6,6 +6,7 @@
 // the study's tables, so the folder ends as an unsharded run leaves it.
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -22,6 +23,7 @@ struct StudyShard {
   std::string command;           // the study's command name, for the closing line
   std::size_t next = 0;          // the number the next point gets
   std::size_t computed = 0, found = 0, left = 0;
+  std::map<std::string, std::string> inputsOf;  // folder -> its inputs (dumped): the copies' sources
   std::optional<FolderLock> shardLock;  // OUT/.twofacets-study-shard-<i>-of-<N>.lock (lockStudyFolder(ctx, out))
 };
 

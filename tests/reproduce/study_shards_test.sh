@@ -84,6 +84,20 @@ wait 2>/dev/null
 in_dir point sens --out out >/dev/null 2>&1 || fail "finishing pass after the held point"
 same sens-whole point "after a left point the finishing pass equals the unsharded run"
 
+# A point that may be a copy of another (the confirmation's best of the reading it equals) waits
+# for that one: copied or computed, its claims.json differs, and the unsharded run copies it.
+mkdir -p copy/out/confirm/A4-w0.1
+flock -x copy/out/confirm/A4-w0.1/.twofacets-point.lock sleep 30 &
+holder=$!
+sleep 0.2
+in_dir copy sens --out out --shard 0/1 >/dev/null 2>copy-err.txt || fail "shard 0/1 beside a held confirmation point"
+grep -q 'confirm/best: left to another shard' copy-err.txt && ok "a point that may be copied from an incomplete one is left" ||
+  fail "confirm/best beside an incomplete confirm/A4-w0.1: $(grep 'confirm/best' copy-err.txt)"
+kill $holder
+wait 2>/dev/null
+in_dir copy sens --out out >/dev/null 2>&1 || fail "finishing pass after the held confirmation point"
+same sens-whole copy "after it the finishing pass equals the unsharded run"
+
 for bad in 2/2 x/3 1/0 -1/2; do
   expect_error "shard $bad: " "--shard $bad is refused" sens --out bad --shard "$bad"
 done

@@ -178,7 +178,7 @@ std::vector<ScaleBand> scaleBands(const std::vector<ScaleRun>& runs) {
 
 ScaleResult runScale(const StudyContext& ctx, const ScalePlan& plan, const GeneratorSpec& generator,
                      const claims::Family& family, bool test, const std::string& out, const StudyReporter& reporter) {
-  const FolderLock alone = lockStudyFolder(out);
+  const FolderLock alone = lockStudyFolder(ctx, out);  // shards share it (O11); a grid: no awaitEarlierPoints
   const auto scenarios = scenarioMazes(ctx);
   ScaleResult result;
   std::size_t total = 0, index = 0;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Study shards on one machine (spec/algorithms.md O11, ctest label "reproduce"): for the
-# sensitivity, robustness, mechanism and stochastic studies, N shards side by side into one folder and the
+# sensitivity, robustness, mechanism, stochastic and scale studies, N shards side by side into one folder and the
 # finishing pass (the same command without --shard) leave every file byte for byte as one
 # unsharded run does (the empty lock files apart), for N = 1, 2 and 3; a shard writes no table;
 # the locks: the finishing pass is refused while a shard runs, the same shard twice is refused, a
@@ -19,6 +19,11 @@ mech() { "$BIN" mechanism --plan "$DATA/plans/tiny_mechanism.toml" "${COMMON[@]}
 printf '%s\n' 'slips = [0, 0.2]' 'bootstrap = 200' 'power_replicates = 10' 'quiet = "20-80"' '[[alarm]]' 'agent = "dae"' \
   'twin = "q_tmin0.05"' '[figure]' 'agents = ["rbe", "rbdae"]' >"$WORK/stochastic.toml"
 stoch() { "$BIN" stochastic --plan "$WORK/stochastic.toml" "${COMMON[@]}" "$@"; }
+# The scale study (Y6) on its test's small plan (its seeds are the plan's).
+scl() {
+  "$BIN" scale --plan "$DATA/plans/tiny_scale.toml" --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" \
+    --spec "$SPEC" --power-replicates 50 --threads 1 "$@"
+}
 same() {  # A B WHAT: every file equal but the lock files
   local d
   d=$(diff -r --exclude='.twofacets-*.lock' "$1" "$2" 2>&1)
@@ -27,9 +32,9 @@ same() {  # A B WHAT: every file equal but the lock files
 # The commands record their --out, so every run writes into ./out from a folder of its own.
 in_dir() { mkdir -p "$1" && (cd "$1" && shift && "$@"); }
 
-# Shard counts per study: the sensitivity study (a search after its grid) all three.
-declare -A counts=([sens]="1 3" [robust]="2" [mech]="3" [stoch]="2")
-for study in sens robust mech stoch; do
+# Shard counts per study (the sensitivity study, a search after its grid, 1 and 3).
+declare -A counts=([sens]="1 3" [robust]="2" [mech]="3" [stoch]="2" [scl]="2")
+for study in sens robust mech stoch scl; do
   in_dir "$study-whole" "$study" --out out >/dev/null 2>&1 || fail "$study: the unsharded run failed"
   for n in ${counts[$study]}; do
     d=$study-$n

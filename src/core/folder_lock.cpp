@@ -33,16 +33,8 @@ int lockFlags(FolderLock::Mode mode) { return mode == FolderLock::Mode::shared ?
 }  // namespace
 
 FolderLock FolderLock::take(const std::string& folder, std::string_view name, Mode mode, const std::string& busy) {
-  std::string path = lockPath(folder, name);
-  const int fd = openLockFile(path);
-  while (::flock(fd, lockFlags(mode) | LOCK_NB) != 0) {
-    const int err = errno;
-    if (err == EINTR) continue;
-    ::close(fd);
-    if (err == EWOULDBLOCK) throw ResourceError(busy + " (" + path + " is held)");
-    throw ResourceError(path + ": cannot lock: " + std::strerror(err));
-  }
-  return FolderLock(fd, std::move(path));
+  if (std::optional<FolderLock> lock = tryTake(folder, name, mode)) return std::move(*lock);
+  throw ResourceError(busy + " (" + lockPath(folder, name) + " is held)");
 }
 
 std::optional<FolderLock> FolderLock::tryTake(const std::string& folder, std::string_view name, Mode mode) {

@@ -46,7 +46,9 @@ StochasticTex stochasticTex(const CsvTable& table, const CsvTable& verdicts, con
   out.defs += define("slip", "claims", std::to_string(claims));
   out.defs += define("slip", "seeds", escape(table.text(0, "seeds")));
   std::vector<std::string> positive(slips.begin() + 1, slips.end());
-  out.defs += define("slip", "slips", escape(joined(positive)));
+  std::string listed;  // inside a set, so no "and"
+  for (const auto& p : positive) listed += (listed.empty() ? "" : ", ") + p;
+  out.defs += define("slip", "slips", escape(listed));
   std::string head;
   for (const auto& s : slips) head += " & $p = " + s + "$";
 

@@ -120,6 +120,9 @@ twofacets_script_test(reproduce_game_test reproduce 300 reproduce/game_test.sh $
 # resubmitted; skipped (77) only where the daemons are not installed and cannot be (not root).
 twofacets_script_test(slurm_test slurm 300 slurm/slurm_test.sh $<TARGET_FILE:twofacets> ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_test PROPERTIES SKIP_RETURN_CODE 77)
+# submit.sh's checks of its arguments, before it creates or submits anything (issue 23), against
+# stand-ins for sbatch and scancel: no cluster needed.
+twofacets_script_test(slurm_submit_args_test unit 60 slurm/submit_args_test.sh $<TARGET_FILE:twofacets> ${PROJECT_SOURCE_DIR})
 # Study shards on one machine (O11): shards side by side and the finishing pass equal to the
 # unsharded run for the three studies, the locks, bad --shard values.
 twofacets_script_test(reproduce_study_shards_test reproduce 300 reproduce/study_shards_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})

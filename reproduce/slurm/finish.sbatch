@@ -37,6 +37,7 @@ echo "twofacets finish: merge ${merge[*]} --out $out" >&2
 "$bin" merge "${merge[@]}" "${spec[@]}" --out "$out"
 claims=${TWOFACETS_CLAIMS:-spec/claims.toml}
 [ "$claims" = - ] && exit 0
-# shellcheck disable=SC2086  # the flags are words
+# The flags are words, never patterns (a '*' is not expanded to the node's file names).
+read -r -a flags <<<"${TWOFACETS_CLAIMS_FLAGS:-}" || true
 "$bin" claims --results "$out" --claims "$claims" --out "$out/claims.csv" "${spec[@]}" "${threads[@]}" \
-  ${TWOFACETS_CLAIMS_FLAGS:-}
+  ${flags[@]+"${flags[@]}"}

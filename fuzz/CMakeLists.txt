@@ -5,7 +5,7 @@
 include(target_list.cmake)
 
 add_library(twofacets_fuzz_targets STATIC
-  targets.cpp contract.cpp text_targets.cpp toml_targets.cpp csv_targets.cpp)
+  targets.cpp contract.cpp text_targets.cpp toml_targets.cpp plan_targets.cpp csv_targets.cpp)
 target_include_directories(twofacets_fuzz_targets PUBLIC ${PROJECT_SOURCE_DIR})  # "fuzz/..."
 # nlohmann_json: the manifest targets write sealed manifests (core/json_seal.hpp).
 target_link_libraries(twofacets_fuzz_targets PUBLIC twofacets::core

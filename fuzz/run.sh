@@ -30,7 +30,7 @@ for t in "${targets[@]}"; do
   case $t in
     maze) dict=$src/fuzz/dicts/maze.dict ;;
     set) dict=$build/fuzz/corpus/set.dict ;;
-    agent|scenario|plan|claims|sensitivity|robustness) dict=$src/fuzz/dicts/toml.dict ;;
+    agent|scenario|plan|claims|sensitivity|robustness|mechanism|textbook|cross) dict=$src/fuzz/dicts/toml.dict ;;
     csv|csv_table|epochs|chunk|seal) dict=$src/fuzz/dicts/csv.dict ;;
     manifest) dict=$src/fuzz/dicts/manifest.dict ;;
     *) dict= ;;

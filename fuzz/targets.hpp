@@ -33,6 +33,10 @@ int fuzzRobustness(const std::uint8_t* data, std::size_t size);   // loadRobustn
 int fuzzStochastic(const std::uint8_t* data, std::size_t size);   // loadStochasticPlan
 int fuzzScale(const std::uint8_t* data, std::size_t size);        // loadScalePlan
 int fuzzGame(const std::uint8_t* data, std::size_t size);         // game::loadGame
+// The other studies' plans (fuzz/plan_targets.cpp).
+int fuzzMechanism(const std::uint8_t* data, std::size_t size);  // loadMechanismPlan
+int fuzzTextbook(const std::uint8_t* data, std::size_t size);   // textbook::loadTextbookPlan
+int fuzzCross(const std::uint8_t* data, std::size_t size);      // loadCrossPlan, then crossClaims
 
 // Readers of the files the suite writes and reads back (fuzz/csv_targets.cpp). All but
 // fuzzSeal seal the input as its writer would, so the fuzzer gets past the hash.

@@ -1,6 +1,7 @@
 // The TOML readers: agent presets, scenarios, sweep plans, the claims file and the two study
 // plans. They take paths, so each input is written to a scratch file first; the spec and the
 // plans they are checked against are the project's own.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -169,7 +170,14 @@ int fuzzScale(const std::uint8_t* data, std::size_t size) {
     const auto pr = study::scaledProtocol(p->scaling, s.side);
     require(pr.cap >= 1 && pr.epochs >= 2 && pr.changeEpoch >= 2 && pr.changeEpoch <= pr.epochs, "a protocol out of range");
   }
-  for (const auto& c : p->claims) require(c.agents.size() == 2 && !c.sides.empty(), "a claim without two agents or sides");
+  for (const auto& c : p->claims) {
+    require(c.agents.size() == 2 && !c.sides.empty(), "a claim without two agents or sides");
+    for (const auto& s : p->sizes)
+      if (std::find(c.sides.begin(), c.sides.end(), s.side) != c.sides.end())
+        require(s.mazes * std::min<std::uint64_t>(s.seeds.count(), 2) >= 2 &&
+                    s.testMazes * std::min<std::uint64_t>(s.testSeeds.count(), 2) >= 2,
+                "a claim's side with fewer than 2 runs an agent");
+  }
   return 0;
 }
 
@@ -192,7 +200,8 @@ int fuzzGame(const std::uint8_t* data, std::size_t size) {
     const double e1 = g->payoff[1][0] * s.strategy[0] + g->payoff[1][1] * s.strategy[1];
     require(s.bestResponse == 0 ? e0 > e1 : e1 > e0, "a best response that is not the strict best");
   }
-  for (const auto& row : g->payoff) require(std::isfinite(row[0]) && std::isfinite(row[1]), "a payoff that is not finite");
+  for (const auto& row : g->payoff)
+    require(std::fabs(row[0]) <= 1e6 && std::fabs(row[1]) <= 1e6, "a payoff outside [-1e6, 1e6] (or not finite)");
   require(g->recoordinationRun >= 1 && g->epochRounds >= 0 && g->epochRounds <= g->rounds, "a run or epoch out of range");
   return 0;
 }

@@ -13,8 +13,9 @@ set -euo pipefail
 list=0
 if [ "${1:-}" = "--list" ]; then list=1; shift; fi
 profile=${1:-build}
-# libarmadillo-dev: the statistics tests' independent oracle (tests/stats/armadillo_oracle_test.cpp).
-pkgs=(build-essential cmake pkg-config git
+# libarmadillo-dev: the statistics tests' independent oracle (tests/stats/armadillo_oracle_test.cpp);
+# strace: its fault injection kills a command at each rename (tests/cli/commit_kill_test.sh).
+pkgs=(build-essential cmake pkg-config git strace
       libeigen3-dev libboost-dev libarmadillo-dev
       libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
       libcli11-dev libtoml11-dev nlohmann-json3-dev libpcg-cpp-dev libssl-dev)

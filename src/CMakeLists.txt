@@ -24,13 +24,13 @@ target_sources(twofacets_core PRIVATE maze/generate.cpp
   study/sensitivity.cpp study/robustness_plan.cpp study/statement_quotes.cpp study/robustness.cpp)  # issue 4 items 6-7
 target_sources(twofacets_core PRIVATE tex/latex.cpp tex/csv_table.cpp tex/claims_table.cpp tex/register_table.cpp
   tex/figures.cpp tex/provenance.cpp tex/findings.cpp tex/studies.cpp tex/discussion.cpp)  # the generated report (issue 5)
-target_sources(twofacets_core PRIVATE study/mechanism_probe.cpp study/mechanism_plan.cpp study/mechanism.cpp
+target_sources(twofacets_core PRIVATE study/mechanism_probe.cpp study/mechanism_plan.cpp study/mechanism_premises.cpp study/mechanism.cpp
   tex/mechanism.cpp)  # the mechanism study (issue 13 item 3)
 target_sources(twofacets_core PRIVATE textbook/plan.cpp textbook/curves.cpp textbook/tex.cpp)  # the textbook's figures (issue 14 item 4)
 target_sources(twofacets_core PRIVATE study/cross.cpp)  # the cross-comparison (issue 14 item 3)
-target_sources(twofacets_core PRIVATE maze/slip_values.cpp study/stochastic_plan.cpp study/stochastic.cpp
+target_sources(twofacets_core PRIVATE maze/slip_values.cpp study/stochastic_plan.cpp study/stochastic_premises.cpp study/stochastic.cpp
   tex/stochastic.cpp)  # the stochastic mazes (issue 15 item 1)
-target_sources(twofacets_core PRIVATE game/game_spec.cpp game/play.cpp game/metrics.cpp game/study.cpp game/tex.cpp)  # the coordination game (issue 15 item 2)
+target_sources(twofacets_core PRIVATE game/game_spec.cpp game/premises.cpp game/play.cpp game/metrics.cpp game/study.cpp game/tex.cpp)  # the coordination game (issue 15 item 2)
 add_dependencies(twofacets_core twofacets_version_info)
 target_compile_features(twofacets_core PUBLIC cxx_std_20)
 target_include_directories(twofacets_core PUBLIC

@@ -73,6 +73,9 @@ set(repro ${PROJECT_SOURCE_DIR}/reproduce)
 # `run`'s outputs and every malformed input (exit 2, one line); claims, aa, curves on the
 # synthetic results and their refusal of damaged results.
 twofacets_script_test(cli_test unit 120 cli/cli_test.sh $<TARGET_FILE:twofacets> ${spec})
+# Half-written outputs (issue 23, O8): run and curves killed at each rename (strace), then run
+# again; ulimit -f; run --replace across protocols; maze generate over triples.
+twofacets_script_test(commit_kill_test unit 300 cli/commit_kill_test.sh $<TARGET_FILE:twofacets> ${spec})
 twofacets_script_test(stats_cli_test unit 120 cli/stats_cli_test.sh $<TARGET_FILE:twofacets> ${data}/claims ${spec}
                       $<TARGET_FILE:twofacets_seal_fixtures>)
 # The textbook's claims (family textbook) on a small real run of the blocking and shortcut

@@ -1,6 +1,7 @@
 #include "claims/curves.hpp"
 
 #include "core/seal.hpp"
+#include "core/staged_files.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -61,6 +62,7 @@ std::vector<std::pair<std::string, std::string>> findResults(const std::string& 
   namespace fs = std::filesystem;
   std::vector<std::pair<std::string, std::string>> out;
   std::error_code ec;
+  if (fs::is_directory(dir, ec)) requireNoInterruptedCommit(dir);  // a merge a kill left half done (O8)
   // Names that start with '.' are the suite's own (locks, an interrupted write's staging folder).
   auto hidden = [](const fs::path& p) { return p.filename().string().rfind('.', 0) == 0; };
   for (const auto& s : fs::directory_iterator(dir, ec)) {

@@ -1,3 +1,4 @@
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -109,8 +110,17 @@ int dispatch(int argc, char** argv) {
 // Bad input exits 2, everything else 1, each with one line saying what failed.
 int main(int argc, char** argv) {
   std::set_terminate(onTerminate);
+  // A file size limit (ulimit -f) would kill the process with no word; ignored, a write past it
+  // fails with EFBIG, which the writers report (one line, exit 1, the old files left in place).
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
-    return dispatch(argc, argv);
+    const int status = dispatch(argc, argv);
+    // What a command printed (maze show, calibrate) must have reached its file, or the command fails.
+    if (!std::cout.flush()) {
+      report("standard output: write failed (a full disk or a file size limit?)");
+      return 1;
+    }
+    return status;
   } catch (const twofacets::study::ShardFinished& s) {  // a study shard's part is done (O11)
     std::fprintf(stderr, "%s\n", s.summary.c_str());
     return 0;

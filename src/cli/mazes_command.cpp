@@ -5,9 +5,25 @@
 #include "cli/commands.hpp"
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
+#include "core/staged_files.hpp"
 #include "study/robustness.hpp"
 
 namespace twofacets::cli {
+namespace {
+
+// The suite's own names (locks, an interrupted write's staging folder) start with '.'.
+void refuseFolderWithFiles(const std::string& out) {
+  std::error_code ec;
+  if (!std::filesystem::exists(out, ec)) return;
+  if (!std::filesystem::is_directory(out, ec)) throw InputError("--out " + out + ": not a folder");
+  for (const auto& e : std::filesystem::directory_iterator(out, ec))
+    if (e.path().filename().string().rfind('.', 0) != 0)
+      throw InputError("--out " + out + ": the folder already holds " + e.path().filename().string() +
+                       "; maze generate writes only into a new or empty folder (choose another, or empty it)");
+  if (ec) throw InputError("--out " + out + ": cannot list the folder: " + ec.message());
+}
+
+}  // namespace
 
 MazeGenerate addMazeGenerate(CLI::App* maze) {
   struct Flags {
@@ -30,6 +46,7 @@ MazeGenerate addMazeGenerate(CLI::App* maze) {
             if (sized) (void)squareFrame(f->size, "--size");  // G4: a bad side is refused before anything is drawn
             const int side = static_cast<int>(f->size);
             const auto g = study::loadGeneratorSpec(specDir(f->spec));
+            refuseFolderWithFiles(f->out);
             // Every triple is drawn and checked (G6) before the first file is written.
             std::vector<MazeTriple> triples;
             for (std::int64_t k = 0; k < f->count; ++k) {
@@ -42,8 +59,13 @@ MazeGenerate addMazeGenerate(CLI::App* maze) {
                 requireGeneratorRules(g.frame, triples.back(), "generated triple " + std::to_string(k));
               }
             }
+            // Every triple or none, into a folder that holds none yet: triples already there (of
+            // another seed or count) are never overwritten, in part or whole.
+            StagedFiles staged(f->out);
             for (std::size_t k = 0; k < triples.size(); ++k)
-              study::writeTriple(f->out + "/" + std::to_string(k), triples[k], k, f->seed);
+              for (auto& [name, text] : study::tripleFiles(triples[k], k, f->seed))
+                staged.add(std::to_string(k) + "/" + name, std::move(text));
+            staged.commit([&] { refuseFolderWithFiles(f->out); });
             std::fprintf(stderr, "maze generate: %lld triples in %s (generator %s)\n", static_cast<long long>(f->count),
                          f->out.c_str(), g.file.c_str());
             return 0;

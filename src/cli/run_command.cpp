@@ -50,7 +50,7 @@ Action addRun(CLI::App& app, const std::vector<std::string>& argv) {
     std::filesystem::create_directories(o->out, ec);
     if (ec || !std::filesystem::is_directory(o->out))
       throw InputError("--out " + o->out + ": cannot create the folder");
-    checkRunFolder(o->out, o->replace, "--out");
+    prepareRunFolder(o->out, o->replace, "--out");
     const bool tty = ::isatty(2) != 0;
     ProgressFn progress;
     if (tty)

@@ -150,6 +150,22 @@ ScenarioParams scenarioFromSettings(const std::string& name, const Settings& s) 
   p.mazeAfter = s.path("maze.after");
   checkMazeName(s, "maze.before", p.mazeBefore);
   checkMazeName(s, "maze.after", p.mazeAfter);
+  p.budgetSteps = c.integer("budget.steps", 0, 1000000000);
+  p.changeAfterSteps = c.integer("budget.change_after", 0, 1000000000);
+  if (p.timeBudget() && p.changeAfterSteps > p.budgetSteps)
+    s.reject("budget.change_after", "must be at most budget.steps (" + std::to_string(p.budgetSteps) + ")");
+  // P5: a key the protocol does not use would still change the parameter hash (the results
+  // would be filed as another run's), so it is refused, not ignored.
+  if (!p.timeBudget() && p.changeAfterSteps != 0)
+    s.reject("budget.change_after", "stands for nothing without a time-step budget (budget.steps = 0: the maze "
+                                    "changes at maze.change_epoch; spec/algorithms.md P5)");
+  // (Before epoch.count and maze.change_epoch are read: their own range checks would speak first.)
+  if (p.timeBudget())
+    for (const char* key : {"epoch.count", "maze.change_epoch"})
+      if (s.origin(key).rfind("--set", 0) == 0)
+        s.reject(key, std::string("stands for nothing under a time-step budget (budget.steps = ") +
+                          std::to_string(p.budgetSteps) + ": the run is that many steps and the maze changes after "
+                          "budget.change_after; spec/algorithms.md P5)");
   p.epochs = c.integer("epoch.count", 1, 1000000);
   p.cap = c.integer("epoch.cap", 1, 100000000);
   p.cappedCounts = s.boolean("epoch.capped_counts");
@@ -158,10 +174,6 @@ ScenarioParams scenarioFromSettings(const std::string& name, const Settings& s) 
   p.rewards.goal = c.number("reward.goal", 0, 1e6, true, false);
   p.rewards.bump = c.number("reward.bump", -1e6, p.rewards.move, false, false);
   p.path = c.choice<PathReading>("metrics.path", parsePathReading);
-  p.budgetSteps = c.integer("budget.steps", 0, 1000000000);
-  p.changeAfterSteps = c.integer("budget.change_after", 0, 1000000000);
-  if (p.timeBudget() && p.changeAfterSteps > p.budgetSteps)
-    s.reject("budget.change_after", "must be at most budget.steps (" + std::to_string(p.budgetSteps) + ")");
   p.slip = c.number("dynamics.slip", 0, 1, false, false);  // E3
   p.slipValues = c.choice<SlipValues>("metrics.slip_values", [](std::string_view v) {  // A21
     if (v == "slippery") return SlipValues::Slippery;

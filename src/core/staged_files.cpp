@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <random>
 
@@ -15,6 +16,9 @@ namespace {
 
 constexpr std::string_view kStagingPrefix = ".twofacets-staging.";
 constexpr const char* kListName = ".commit-list";
+// The files the commit removes, one a line; written before the list, so it counts only once the
+// list is there.
+constexpr const char* kRemovalsName = ".commit-removals";
 
 void createFolders(const fs::path& folder, const std::string& context) {
   std::error_code ec;
@@ -56,25 +60,83 @@ void StagedFiles::add(std::string relativePath, std::string content) {
   files_.emplace_back(std::move(relativePath), std::move(content));
 }
 
-void finishInterruptedCommits(const std::string& folder) {
+void StagedFiles::remove(std::string relativePath) {
+  if (!safeRelative(relativePath)) throw std::logic_error("StagedFiles: not a plain relative path: " + relativePath);
+  removals_.push_back(std::move(relativePath));
+}
+
+namespace {
+
+std::vector<fs::path> stagingFolders(const std::string& folder) {
   std::error_code ec;
   std::vector<fs::path> staging;
-  for (const auto& e : fs::directory_iterator(folder, ec))
+  for (const auto& e : fs::directory_iterator(folder.empty() ? "." : folder, ec))
     if (e.path().filename().string().rfind(kStagingPrefix, 0) == 0) staging.push_back(e.path());
-  for (const auto& dir : staging) {
+  std::sort(staging.begin(), staging.end());
+  return staging;
+}
+
+void removeFile(const fs::path& path) {
+  std::error_code ec;
+  fs::remove(path, ec);
+  if (ec) throw ResourceError(path.string() + ": cannot remove the file a write replaces: " + ec.message());
+}
+
+// After the commit point: the new files into place, then the files the commit removes.
+void finishCommit(const fs::path& staging, const std::string& folder, const std::vector<std::string>& files,
+                  const std::vector<std::string>& removals) {
+  for (const auto& rel : files)
+    if (safeRelative(rel) && fs::exists(staging / rel)) moveInto(staging / rel, fs::path(folder) / rel);
+  for (const auto& rel : removals)
+    if (safeRelative(rel)) removeFile(fs::path(folder) / rel);
+}
+
+}  // namespace
+
+void finishInterruptedCommits(const std::string& folder) {
+  std::error_code ec;
+  for (const auto& dir : stagingFolders(folder)) {
     const fs::path list = dir / kListName;
     if (fs::exists(list)) {
-      for (const auto& rel : readList(list.string())) {
-        if (!safeRelative(rel)) continue;
-        if (fs::exists(dir / rel)) moveInto(dir / rel, fs::path(folder) / rel);
-      }
+      const fs::path removals = dir / kRemovalsName;
+      finishCommit(dir, folder, readList(list.string()),
+                   fs::exists(removals) ? readList(removals.string()) : std::vector<std::string>{});
     }
     fs::remove_all(dir, ec);
     if (ec) throw ResourceError(dir.string() + ": cannot remove an interrupted write's staging folder: " + ec.message());
   }
 }
 
+void finishInterruptedWrites(const std::string& folder) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec) || stagingFolders(folder).empty()) return;
+  const FolderLock lock = FolderLock::wait(folder, kCommitLock, FolderLock::Mode::exclusive);
+  finishInterruptedCommits(folder);
+}
+
+void requireNoInterruptedCommit(const std::string& folder) {
+  for (const auto& dir : stagingFolders(folder)) {
+    std::error_code ec;
+    if (!fs::exists(dir / kListName, ec)) continue;  // before its commit point: the old files stand
+    bool busy = false;
+    try {
+      busy = !FolderLock::tryTake(folder, kCommitLock, FolderLock::Mode::shared).has_value();
+    } catch (const InputError&) {  // a folder we may not write into: no writer is at work there
+    } catch (const ResourceError&) {
+    }
+    if (busy)
+      throw ResourceError(folder + ": a command is writing into the folder (" + folder + "/.twofacets-" + kCommitLock +
+                          ".lock is held); read it when that command has ended");
+    throw InputError(dir.string() + ": a write into " + folder +
+                     " was interrupted after its commit point, so the folder's files may be part old, part new; "
+                     "the next command that writes into the folder finishes it (rerun the one that was interrupted)");
+  }
+}
+
 void StagedFiles::commit(const std::function<void()>& check) {
+  for (const auto& [rel, content] : files_)
+    if (std::find(removals_.begin(), removals_.end(), rel) != removals_.end())
+      throw std::logic_error("StagedFiles: a file both written and removed: " + rel);
   createFolders(folder_, folder_);
   const FolderLock lock = FolderLock::wait(folder_, kCommitLock, FolderLock::Mode::exclusive);
   finishInterruptedCommits(folder_);
@@ -91,13 +153,20 @@ void StagedFiles::commit(const std::function<void()>& check) {
       list += rel;
       list += '\n';
     }
+    if (!removals_.empty()) {
+      std::string removals;
+      for (const auto& rel : removals_) removals += rel + '\n';
+      writeFileAtomic((staging / kRemovalsName).string(), removals);
+    }
     writeFileAtomic((staging / kListName).string(), list);  // the commit point
   } catch (...) {
     std::error_code ec;
     fs::remove_all(staging, ec);
     throw;
   }
-  for (const auto& [rel, content] : files_) moveInto(staging / rel, fs::path(folder_) / rel);
+  std::vector<std::string> names;
+  for (const auto& [rel, content] : files_) names.push_back(rel);
+  finishCommit(staging, folder_, names, removals_);
   std::error_code ec;
   fs::remove_all(staging, ec);
 }

@@ -8,6 +8,7 @@
 #include "config/toml_file.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "game/premises.hpp"
 #include "study/toml_fields.hpp"
 
 namespace twofacets::game {
@@ -24,6 +25,12 @@ TomlTable tableAt(const TomlTable& parent, const std::string& key, const std::st
   if (!v.is_table()) parent.fail(v, "'" + key + "' must be a table");
   return TomlTable{v, parent.file, what};
 }
+
+// A payoff's bound, as a scenario's rewards (reward.goal, reward.move): the study sums payoffs
+// over up to kMaxRounds rounds and the tests square the sums' spreads, which stay finite
+// below it (1e6 x 1e6 rounds = 1e12, its square 1e24, squared again in Welch's degrees of
+// freedom 1e48); 1e100 made them -nan.
+constexpr double kMaxPayoff = 1e6;
 
 // A row of exactly kGameActions finite numbers (each at its own file:line:col).
 std::array<double, kGameActions> row(const TomlTable& t, const toml::value& v, const std::string& what) {
@@ -74,8 +81,15 @@ GameSpec loadGame(const std::string& path) {
   const toml::value& payoff = game.get("payoff");
   if (!payoff.is_array() || payoff.as_array().size() != static_cast<std::size_t>(kGameActions))
     game.fail(payoff, "payoff must be a 2 x 2 matrix: an array of 2 rows (the learner's actions) of 2 numbers");
-  for (std::size_t a = 0; a < g.payoff.size(); ++a)
-    g.payoff[a] = row(game, payoff.as_array()[a], "payoff row " + std::to_string(a + 1));
+  for (std::size_t a = 0; a < g.payoff.size(); ++a) {
+    const std::string what = "payoff row " + std::to_string(a + 1);
+    g.payoff[a] = row(game, payoff.as_array()[a], what);
+    for (std::size_t b = 0; b < g.payoff[a].size(); ++b)
+      if (std::fabs(g.payoff[a][b]) > kMaxPayoff)
+        game.fail(payoff.as_array()[a].as_array()[b], what + ": element " + std::to_string(b + 1) +
+                                                          " must lie in [-1e6, 1e6] (sums over the rounds and their "
+                                                          "squares must stay finite)");
+  }
 
   const TomlTable opp = tableAt(top, "opponent", "[opponent]");
   opp.allowOnly({"strategies", "switch_rounds"});
@@ -108,6 +122,7 @@ GameSpec loadGame(const std::string& path) {
                         ") and at most game.rounds (" + std::to_string(g.rounds) + ")");
       g.segments.back().lastRound = round - 1;
       from = round;
+      s.where = tomlWhere(r, path);
     }
     s.fromRound = from;
     s.lastRound = g.rounds;
@@ -120,6 +135,8 @@ GameSpec loadGame(const std::string& path) {
     s.bestResponse = expected[0] > expected[1] ? 0 : 1;
     g.segments.push_back(s);
   }
+
+  checkGamePremises(g, game, opp);
 
   const TomlTable rec = tableAt(top, "recoordination", "[recoordination]");
   rec.allowOnly({"run", "basis"});

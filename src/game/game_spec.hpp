@@ -28,6 +28,7 @@ struct Segment {
   long long lastRound = 1;  // its last round
   Strategy strategy{};
   int bestResponse = 0;  // the learner's action of the larger expected payoff against it (unique)
+  std::string where;     // file:line:col of the switch round it starts at ("" for the first)
 };
 
 struct GameSpec {

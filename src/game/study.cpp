@@ -16,6 +16,7 @@
 #include "core/json_seal.hpp"
 #include "core/seal.hpp"
 #include "game/play.hpp"
+#include "game/premises.hpp"
 #include "run/format.hpp"
 #include "stats/descriptive.hpp"
 #include "stats/holm.hpp"
@@ -103,6 +104,7 @@ GameClaimsFile loadGameClaims(const std::string& path, const GameSpec& game, con
     } else {
       t.fail(t.get("metric"), "metric must be \"recoordination\" or \"payoff\"");
     }
+    checkClaimPremises(g, game, t);
     f.claims.push_back(std::move(g));
   }
   return f;

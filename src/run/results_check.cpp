@@ -7,6 +7,7 @@
 #include "core/files.hpp"
 #include "core/json_seal.hpp"
 #include "core/seal.hpp"
+#include "core/staged_files.hpp"
 
 namespace twofacets {
 
@@ -17,6 +18,7 @@ std::string manifestPathOf(const std::string& epochsPath) {
 RecordedResults checkRecordedResults(const std::string& path, const Seal& seal, const ResultsKind& kind,
                                      const std::string& scenario, const std::string& agent) {
   const std::string mpath = manifestPathOf(path);
+  requireNoInterruptedCommit(std::filesystem::path(path).parent_path().string());
   const auto mtext = readFileIfPresent(mpath);
   if (!mtext)
     throw InputError(mpath + ": missing: every " + kind.file + " needs the manifest.json that " + kind.writers +

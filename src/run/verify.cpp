@@ -8,6 +8,7 @@
 #include "core/files.hpp"
 #include "core/json_seal.hpp"
 #include "core/seal.hpp"
+#include "core/staged_files.hpp"
 #include "claims/steps_table.hpp"
 #include "run/chunks.hpp"
 #include "run/results_check.hpp"
@@ -60,7 +61,7 @@ VerifySummary verifyPath(const std::string& path) {
     verifyFile(path, s);
     return s;
   }
-  std::vector<fs::path> files;
+  std::vector<fs::path> files, folders{path};
   for (auto it = fs::recursive_directory_iterator(path, ec); !ec && it != fs::recursive_directory_iterator();
        it.increment(ec)) {
     const std::string name = it->path().filename().string();
@@ -69,10 +70,15 @@ VerifySummary verifyPath(const std::string& path) {
       continue;
     }
     const std::string ext = it->path().extension().string();
-    if (it->is_regular_file() && (ext == ".csv" || ext == ".json")) files.push_back(it->path());
+    if (it->is_directory()) folders.push_back(it->path());
+    else if (it->is_regular_file() && (ext == ".csv" || ext == ".json")) files.push_back(it->path());
   }
   if (ec) throw InputError(path + ": cannot list the folder: " + ec.message());
-  std::sort(files.begin(), files.end());  // the first problem reported is the same every time
+  // The first problem reported is the same every time; a write a kill left half done comes
+  // first, since it explains whatever its files show (O8).
+  std::sort(folders.begin(), folders.end());
+  for (const auto& f : folders) requireNoInterruptedCommit(f.string());
+  std::sort(files.begin(), files.end());
   for (const auto& f : files) verifyFile(f, s);
   return s;
 }

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "run/sweep.hpp"
+#include "study/mechanism_premises.hpp"
 #include "study/toml_fields.hpp"
 
 namespace twofacets::study {
@@ -49,6 +50,7 @@ MechanismPlan loadMechanismPlan(const std::string& path, const StudyContext& ctx
     if (!seen.insert(agent).second) g.fail(*at, "agent '" + agent + "' is named twice");
     if (std::none_of(pairs.begin(), pairs.end(), [&](const PlanPair& p) { return p.agent == agent; }))
       g.fail(*at, "agent '" + agent + "' is run by no pair of " + ctx.plan.file);
+    if (const std::string why = floorAgentProblem(ctx, agent, plan.floors); !why.empty()) g.fail(*at, why);
     plan.floorAgents.push_back(agent);
   }
 

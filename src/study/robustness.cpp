@@ -105,18 +105,25 @@ std::vector<std::string> mazeStems(const std::vector<ScenarioMazes>& s) {
   return out;
 }
 
-void writeTriple(const std::string& dir, const MazeTriple& t, std::uint64_t k, std::uint64_t generatorSeed) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw InputError("--out: cannot create the folder " + dir);
+std::vector<std::pair<std::string, std::string>> tripleFiles(const MazeTriple& t, std::uint64_t k,
+                                                             std::uint64_t generatorSeed) {
+  std::vector<std::pair<std::string, std::string>> out;
   const std::pair<const char*, const Maze*> mazes[] = {{"M1", &t.m1}, {"M2", &t.m2}, {"M3", &t.m3}};
   for (const auto& [name, m] : mazes) {
     const std::string header = "; " + std::string(name) + " of generated triple " + std::to_string(k) +
                                ", generator seed " + std::to_string(generatorSeed) +
                                " (spec/algorithms.md G1-G3); shortest path " +
                                std::to_string(shortestPathLength(*m)) + " steps\n";
-    writeFileAtomic(dir + "/" + name + ".maze", header + showMaze(*m));
+    out.emplace_back(std::string(name) + ".maze", header + showMaze(*m));
   }
+  return out;
+}
+
+void writeTriple(const std::string& dir, const MazeTriple& t, std::uint64_t k, std::uint64_t generatorSeed) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw InputError("--out: cannot create the folder " + dir);
+  for (const auto& [name, text] : tripleFiles(t, k, generatorSeed)) writeFileAtomic(dir + "/" + name, text);
 }
 
 std::vector<ClaimShare> claimShares(const std::vector<TripleResult>& triples, double confidence) {

@@ -22,6 +22,9 @@ struct ScenarioMazes {
 std::vector<ScenarioMazes> scenarioMazes(const StudyContext& ctx);
 std::vector<std::string> mazeStems(const std::vector<ScenarioMazes>& s);
 
+// The triple's files: {"M1.maze", text}, M2, M3, each text with a comment header.
+std::vector<std::pair<std::string, std::string>> tripleFiles(const MazeTriple& t, std::uint64_t k,
+                                                             std::uint64_t generatorSeed);
 // Writes the triple as DIR/M1.maze, M2.maze, M3.maze (atomically, with a comment header).
 void writeTriple(const std::string& dir, const MazeTriple& t, std::uint64_t k, std::uint64_t generatorSeed);
 

@@ -50,6 +50,8 @@ ScaleClaim readClaim(const TomlTable& t, const Plan& figures, const std::vector<
     c.agents.push_back(agent);
   }
   if (c.agents.size() != 2) t.fail(t.get("agents"), "a claim compares exactly two agents");
+  if (c.agents[0] == c.agents[1])
+    t.fail(t.get("agents"), "a claim compares two different agents ('" + c.agents[0] + "' with itself is no comparison)");
   const std::string measure = t.text("measure");
   if (measure == "readapt_epochs") c.measure = ScaleMeasure::readaptEpochs;
   else if (measure == "shortcut_epochs") c.measure = ScaleMeasure::shortcutEpochs;
@@ -79,6 +81,27 @@ ScaleClaim readClaim(const TomlTable& t, const Plan& figures, const std::vector<
     c.sides.push_back(side);
   }
   return c;
+}
+
+// A claim compares two samples of runs per side (triples x seeds of each agent): each needs at
+// least two, under the plan's seeds and under its test set, checked here so that a plan that
+// cannot be judged is refused before any point is computed.
+void requireRunsForClaim(const ScaleClaim& c, const std::vector<ScaleSize>& sizes,
+                         const std::vector<const toml::value*>& sizeTables, const std::string& path) {
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    const ScaleSize& s = sizes[i];
+    if (std::find(c.sides.begin(), c.sides.end(), s.side) == c.sides.end()) continue;
+    const TomlTable st{*sizeTables.at(i), path, "[[size]]"};
+    // min(.., 2): the count alone matters below 2, and the product cannot overflow.
+    const std::pair<const char*, std::uint64_t> sets[] = {
+        {"seeds", s.mazes * std::min<std::uint64_t>(s.seeds.count(), 2)},
+        {"test_seeds", s.testMazes * std::min<std::uint64_t>(s.testSeeds.count(), 2)}};
+    for (const auto& [key, runs] : sets)
+      if (runs < 2)
+        st.fail(st.get(key), "side " + std::to_string(s.side) + " gives claim " + c.id +
+                                 " one run of each agent under " + key + " (1 maze x 1 seed); a claim compares at "
+                                 "least 2 runs an agent");
+  }
 }
 
 }  // namespace
@@ -147,6 +170,7 @@ ScalePlan loadScalePlan(const std::string& path, const Plan& figures,
     ScaleClaim c = readClaim(ct, figures, plan.sizes, afterStems);
     for (const auto& other : plan.claims)
       if (other.id == c.id) ct.fail(ct.get("id"), "claim " + c.id + " listed twice");
+    requireRunsForClaim(c, plan.sizes, t.tables("size"), path);
     plan.claims.push_back(std::move(c));
   }
   return plan;

@@ -7,6 +7,7 @@
 #include "config/toml_file.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "study/stochastic_premises.hpp"
 
 namespace twofacets::study {
 
@@ -47,15 +48,20 @@ StochasticPlan loadStochasticPlan(const std::string& path, const StudyContext& c
     if (!detects(pair.agent)) at.fail(at.get("agent"), "agent '" + pair.agent + "' has no detector (detector.enabled)");
     if (detects(pair.twin)) at.fail(at.get("twin"), "the twin '" + pair.twin + "' has a detector; it must be the agent without one");
     if (!seen.insert(pair.agent).second) at.fail(at.get("agent"), "agent '" + pair.agent + "' is named twice");
+    if (const std::string d = twinDifference(ctx, pair.agent, pair.twin); !d.empty())
+      at.fail(at.get("twin"), "the twin '" + pair.twin + "' is not '" + pair.agent + "' without its detector (" + d +
+                                  "), so agent minus twin would not be the cost of the detector (Y5)");
     plan.alarms.push_back(std::move(pair));
   }
 
   const TomlTable f{t.get("figure"), path, "[figure]"};
   if (!f.value.is_table()) f.fail(f.value, "figure must be a table: [figure] agents = [...]");
   f.allowOnly({"agents"});
+  std::set<std::string> drawn;
   for (const auto& [name, at] : f.texts("agents", false)) {
     const std::string agent = name;  // clang 14 cannot capture a structured binding in a lambda
     if (!runBy(agent)) f.fail(*at, "agent '" + agent + "' is run by no pair of " + ctx.plan.file);
+    if (!drawn.insert(agent).second) f.fail(*at, "agent '" + agent + "' is named twice");
     plan.figureAgents.push_back(agent);
   }
 

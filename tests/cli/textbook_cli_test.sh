@@ -103,6 +103,11 @@ cmp -s <(grep -E '^blocking,dynaq,[34],' "$csv") <(grep -E '^blocking,dynaq,[34]
 input_error change_after 'budget.change_after.*must be at most budget.steps (3000)' \
   --scenario blocking --agent dynaq --seeds 0-4 --set budget.change_after=4000
 grep -q -- '--set budget.change_after=4000' "$tmp/change_after.stderr" || fail "change_after: the flag is not named"
+# P5: a key the protocol does not use is refused, not filed under another parameter hash (issue 23).
+input_error change_after_no_budget '--set budget.change_after=5: budget.change_after = 5: stands for nothing without a time-step budget' \
+  --scenario S1 --agent dae --seeds 0-1 --set budget.change_after=5
+input_error epochs_under_budget '--set epoch.count=5: epoch.count = 5: stands for nothing under a time-step budget' \
+  --scenario blocking --agent dynaq --seeds 0-1 --set epoch.count=5
 input_error rule_set '--set explore.rule=softmax: explore.rule = softmax: expected boltzmann or epsilon_greedy' \
   --scenario blocking --agent dynaq --seeds 0-4 --set explore.rule=softmax
 printf '# a preset with a selection rule that does not exist\n[explore]\nrule = "softmax"\n' >"$tmp/softmax.toml"

@@ -88,7 +88,11 @@ expect_error "^twofacets: .*bad3.toml:[0-9]+:[0-9]+: gamma 1.2 is out of range" 
 expect_error "^twofacets: .*tiny_mechanism.toml:[0-9]+:[0-9]+: the confirmation seeds 5-9 overlap the study's seeds 0-6" \
   "confirmation seeds overlapping --seeds" "$BIN" mechanism --plan "$PLAN" "${COMMON[@]}" --seeds 0-6 --out e4
 expect_error '^twofacets: --seeds' "bad --seeds" "$BIN" mechanism --plan "$PLAN" "${COMMON[@]}" --seeds 9-1 --out e5
-[ ! -e e1 ] && [ ! -e e2 ] && [ ! -e e3 ] && [ ! -e e4 ] && ok "a refused plan writes nothing" || fail "a refused run left a folder"
+# A baseline defined by its floor is not a floor agent (issue 23; Y4).
+sed 's/^floor_agents = .*/floor_agents = ["rbe", "q_tmin1.5"]/' "$PLAN" >bad6.toml
+expect_error "^twofacets: .*bad6.toml:[0-9]+:[0-9]+: agent 'q_tmin1.5' is defined with the floor 1.5, which is not on the grid" \
+  "a high-floor baseline as a floor agent" "$BIN" mechanism --plan bad6.toml "${COMMON[@]}" --seeds 0-4 --out e6
+[ ! -e e1 ] && [ ! -e e2 ] && [ ! -e e3 ] && [ ! -e e4 ] && [ ! -e e6 ] && ok "a refused plan writes nothing" || fail "a refused run left a folder"
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures failure(s)" >&2

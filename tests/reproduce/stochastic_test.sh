@@ -78,6 +78,11 @@ bad() {
 bad 's/slips = \[0, 0.2\]/slips = [0, 1.5]/' '^twofacets: bad.toml:1:[0-9]+: slips 1.5 is out of range' "a slip above 1"
 bad 's/quiet = "20-80"/quiet = "20-90"/' '^twofacets: bad.toml:4:[0-9]+: quiet must end before epoch 81' "quiet epochs past the change"
 bad 's/twin = "rbe"/twin = "dae"/' 'has a detector' "a twin with a detector"
+# The premises of the false-alarm cost and the figure (issue 23).
+bad 's/twin = "rbe"/twin = "q_tmin0.05"/' "^twofacets: bad.toml:10:[0-9]+: the twin 'q_tmin0.05' is not 'rbdae' without its detector \\(recency.enabled" \
+  "a twin that differs by more than the detector"
+bad 's/agents = \["rbe", "rbdae"\]/agents = ["rbe", "rbdae", "rbe"]/' "^twofacets: bad.toml:12:[0-9]+: agent 'rbe' is named twice" \
+  "a figure agent twice"
 expect_error 'dynamics.slip' "--set dynamics.slip=2 refused" "$BIN" run --scenario S1 --agent dae --seeds 0-1 --set dynamics.slip=2 --out badrun
 [ ! -e badrun ] || fail "badrun written"
 expect_error 'dynamics.slip' "--set dynamics.slip=nan refused" "$BIN" run --scenario S1 --agent dae --seeds 0-1 --set dynamics.slip=nan --out badrun

@@ -137,7 +137,7 @@ for k in 0 1; do
     fail "triple $k's statements do not name the constants tested: $(grep -E '^C(3|7),' "r1/$k/claims.csv" | cut -c1-120)"
 done
 "$BIN" maze generate --count 2 --seed 1 --out gen --spec "$SPEC" 2>/dev/null || fail "maze generate failed"
-diff -r gen r1/mazes >/dev/null && ok "maze generate writes the study's triples (generator_seed 1)" ||
+diff -r --exclude='.twofacets-*' gen r1/mazes >/dev/null && ok "maze generate writes the study's triples (generator_seed 1)" ||
   fail "maze generate differs from the robustness study's mazes"
 "$BIN" maze generate --count 2 --seed 2 --out gen2 --spec "$SPEC" 2>/dev/null
 diff -r gen gen2 >/dev/null && fail "seeds 1 and 2 generate the same triples" || ok "another seed, other triples"

@@ -168,7 +168,8 @@ RC_GTEST_PROP(Textbook, ThePaperPresetsIgnoreTheNewKeysAndMatchTheLiteralComposi
                                      "recency.kappa=" + decimal(*prop::genReal(0, 10)),
                                      "recency.in_planning=false", "explore.rule=boltzmann", "planning.enabled=false",
                                      "recency.shape=linear", "recency.in_selection=true", "budget.steps=0",
-                                     "budget.change_after=" + std::to_string(*prop::genUniform(0, 5000))}));
+                                     // (above 0 it is refused without a budget: issue 23, P5)
+                                     "budget.change_after=0"}));
   RC_ASSERT(!needsComposedLoop(inert.config.agent, inert.config.scenario));
   const Rng rng = genRng();
   const Run fast = traced(plain, rng);

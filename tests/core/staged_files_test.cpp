@@ -70,6 +70,59 @@ TEST(StagedFiles, O8_AnInterruptedCommitIsFinishedAfterItsCommitPointAndDiscarde
   EXPECT_EQ(test::readFile(d.path() + "/c.csv"), "new c");
 }
 
+// Issue 23: a commit removes what it replaces (run --replace from epochs.csv to steps.csv), also
+// when a kill left the removal to the next commit.
+TEST(StagedFiles, O8_ACommitRemovesTheFilesItReplacesAfterItsCommitPointOnly) {
+  test::TempDir d;
+  d.write("epochs.csv", "old");
+  StagedFiles s(d.path());
+  s.add("steps.csv", "new");
+  s.remove("epochs.csv");
+  s.remove("never-there.csv");
+  s.commit();
+  EXPECT_EQ(names(d.path()), (std::vector<std::string>{".twofacets-commit.lock", "steps.csv"}));
+
+  d.write("epochs.csv", "old");
+  fs::create_directories(d.path() + "/.twofacets-staging.1.1");
+  d.write(".twofacets-staging.1.1/.commit-removals", "epochs.csv\n");
+  finishInterruptedCommits(d.path());  // no list: before the commit point, nothing is removed
+  EXPECT_TRUE(fs::exists(d.path() + "/epochs.csv"));
+  fs::create_directories(d.path() + "/.twofacets-staging.2.2");
+  d.write(".twofacets-staging.2.2/.commit-removals", "epochs.csv\n");
+  d.write(".twofacets-staging.2.2/.commit-list", "steps.csv\n");
+  finishInterruptedCommits(d.path());
+  EXPECT_FALSE(fs::exists(d.path() + "/epochs.csv"));
+
+  StagedFiles both(d.path());
+  both.add("a.csv", "a");
+  both.remove("a.csv");
+  EXPECT_THROW(both.commit(), std::logic_error);
+}
+
+// A reader (and verify) refuses a folder in which a commit passed its commit point and did not
+// finish; a staging folder before its commit point leaves the old files standing.
+TEST(StagedFiles, O8_AFolderWithAnInterruptedCommitIsRefusedByReaders) {
+  test::TempDir d;
+  d.write("a.csv", "old");
+  EXPECT_NO_THROW(requireNoInterruptedCommit(d.path()));
+  fs::create_directories(d.path() + "/.twofacets-staging.1.1");
+  d.write(".twofacets-staging.1.1/a.csv", "new");
+  EXPECT_NO_THROW(requireNoInterruptedCommit(d.path()));
+  d.write(".twofacets-staging.1.1/.commit-list", "a.csv\n");
+  const std::string msg = test::inputErrorOf([&] { requireNoInterruptedCommit(d.path()); });
+  EXPECT_TRUE(test::oneLine(msg)) << msg;
+  EXPECT_NE(msg.find("interrupted after its commit point"), std::string::npos) << msg;
+  {
+    // While a writer holds the commit lock, the folder is busy, not damaged.
+    const FolderLock writer = FolderLock::wait(d.path(), kCommitLock, FolderLock::Mode::exclusive);
+    EXPECT_THROW(requireNoInterruptedCommit(d.path()), ResourceError);
+  }
+  finishInterruptedWrites(d.path());
+  EXPECT_NO_THROW(requireNoInterruptedCommit(d.path()));
+  EXPECT_EQ(test::readFile(d.path() + "/a.csv"), "new");
+  EXPECT_NO_THROW(finishInterruptedWrites(d.path() + "/missing"));
+}
+
 TEST(StagedFiles, O8_PathsOutsideTheFolderAreRefused) {
   test::TempDir d;
   StagedFiles s(d.path());

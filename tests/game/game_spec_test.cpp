@@ -79,6 +79,11 @@ TEST(GameSpec, BadDataIsOneLineAtItsPlace) {
       {"[[0.9, 0.1], [0.2, 0.8]]", "[[1.1, -0.1], [0.2, 0.8]]", 6, "a probability must lie in [0, 1]"},
       {"[[0.9, 0.1], [0.2, 0.8]]", "[[0.9, 0.2], [0.2, 0.8]]", 6, "must sum to 1"},
       {"[[1.0, 0.0], [0.0, 2]]", "[[1.0, 0.0], [1.0, 0.0]]", 6, "same expected payoff"},
+      // Issue 23: payoffs whose sums overflow, a game without a coordination problem, a switch
+      // that changes nothing.
+      {"payoff = [[1.0, 0.0], [0.0, 2]]", "payoff = [[1e7, 0.0], [0.0, 2]]", 3, "must lie in [-1e6, 1e6]"},
+      {"payoff = [[1.0, 0.0], [0.0, 2]]", "payoff = [[1.0, 3.0], [0.0, 2]]", 3, "action 0 strictly dominates action 1"},
+      {"[[0.9, 0.1], [0.2, 0.8]]", "[[0.9, 0.1], [0.9, 0.1]]", 6, "strategy 2 is strategy 1 again"},
       {"run = 3", "run = 0", 9, "whole number from 1"},
       {"basis = \"greedy\"", "basis = \"outcome\"", 10, "expected action or greedy"},
       {"rounds = 100", "rounds = 100\nturns = 3", 3, "unknown key 'turns'"},

@@ -56,7 +56,7 @@ const std::string kClaim = "[family]\nalpha = 0.05\nbootstrap = 1000\nconfidence
 TEST(GamePlan, BadPlansAndClaimsAreOneLineAtTheirPlace) {
   const std::string rec = "metric = \"recoordination\"\nsegments = [2]\n";
   EXPECT_EQ(planError(kPlan, kClaim + rec), "");
-  EXPECT_EQ(planError(kPlan, kClaim + "metric = \"payoff\"\nrounds = [1, 4000]\n"), "");
+  EXPECT_EQ(planError(kPlan, kClaim + "metric = \"payoff\"\nrounds = [1, 1000]\n"), "");
   struct Case {
     std::string plan, claims, gameEdit, starts, says;
   };
@@ -64,6 +64,9 @@ TEST(GamePlan, BadPlansAndClaimsAreOneLineAtTheirPlace) {
       {kPlan, kClaim + "metric = \"recoordination\"\nsegments = [1]\n", "", "c.toml:14:", "from 2"},
       {kPlan, kClaim + "metric = \"recoordination\"\nsegments = [5]\n", "", "c.toml:14:", "to 4"},
       {kPlan, kClaim + "metric = \"payoff\"\nrounds = [1, 4001]\n", "", "c.toml:14:", "<= game.rounds"},
+      // The claims' premises (issue 23): a payoff window across a switch, a segment twice.
+      {kPlan, kClaim + "metric = \"payoff\"\nrounds = [1, 4000]\n", "", "c.toml:14:", "switch at round 1001"},
+      {kPlan, kClaim + "metric = \"recoordination\"\nsegments = [2, 2]\n", "", "c.toml:14:", "listed twice"},
       {kPlan, kClaim + "metric = \"score\"\n", "", "c.toml:13:", "metric must be"},
       {kPlan, kClaim + rec + "window = 3\n", "", "c.toml:15:", "unknown key 'window'"},
       {kPlan, std::string(kClaim).replace(kClaim.find("\"dae\", \"q"), 5, "\"rbe\"") + rec, "", "c.toml:9:",

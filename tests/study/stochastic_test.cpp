@@ -78,7 +78,10 @@ TEST(StochasticPlan, RefusesBadPlansAtTheirPosition) {
   refused("quiet = \"20-80\"", "quiet = \"x\"", "expected A-B");
   refused("agent = \"dae\"", "agent = \"rbe\"", "has no detector");
   refused("twin = \"q_tmin0.05\"", "twin = \"rbdae\"", "has a detector");
-  refused("agent = \"dae\"", "agent = \"rbdae\"", "named twice");
+  refused("agent = \"dae\"\ntwin = \"q_tmin0.05\"", "agent = \"rbdae\"\ntwin = \"rbe\"", "named twice");
+  // Issue 23: the twin is the agent without its detector, and a figure agent is drawn once.
+  refused("twin = \"rbe\"", "twin = \"q_tmin0.05\"", "is not 'rbdae' without its detector (recency.enabled");
+  refused("agents = [\"rbe\", \"rbdae\"]", "agents = [\"rbe\", \"rbdae\", \"rbe\"]", "named twice");
   refused("agent = \"dae\"", "agent = \"nobody\"", "run by no pair");
   refused("agents = [\"rbe\", \"rbdae\"]", "agents = [\"dynaq\"]", "run by no pair");
   refused("bootstrap = 200", "bootstrap = 5", "whole number from 100");

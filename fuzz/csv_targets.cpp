@@ -11,15 +11,15 @@
 #include <nlohmann/json.hpp>
 
 #include "claims/epochs_table.hpp"
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
 #include "fuzz/contract.hpp"
 #include "fuzz/targets.hpp"
 #include "run/chunks.hpp"
 #include "run/output.hpp"
 #include "run/results_check.hpp"
-#include "study/csv.hpp"
-#include "tex/csv_table.hpp"
+#include "io/csv.hpp"
+#include "io/csv_table.hpp"
 
 namespace twofacets::fuzz {
 namespace {
@@ -91,26 +91,26 @@ int fuzzSeal(const std::uint8_t* data, std::size_t size) {
 int fuzzCsv(const std::uint8_t* data, std::size_t size) {
   const std::string text(asText(data, size));
   std::vector<std::vector<std::string>> records;
-  if (!accepts([&] { records = study::parseCsv(text, "fuzz.csv"); })) return 0;
+  if (!accepts([&] { records = twofacets::parseCsv(text, "fuzz.csv"); })) return 0;
   // What was read, written back field by field as the studies write, reads back the same.
   std::string written;
   for (const auto& r : records) {
     for (std::size_t i = 0; i < r.size(); ++i) {
       if (i > 0) written += ',';
-      written += study::csvField(r[i]);
+      written += twofacets::csvField(r[i]);
     }
     written += '\n';
   }
   std::vector<std::vector<std::string>> again;
-  require(accepts([&] { again = study::parseCsv(written, "again.csv"); }) && again == records,
+  require(accepts([&] { again = twofacets::parseCsv(written, "again.csv"); }) && again == records,
           "records that do not read back as written by csvField");
   return 0;
 }
 
 int fuzzCsvTable(const std::uint8_t* data, std::size_t size) {
   const std::string path = scratchFile("table.csv", sealCsv(bodyOf(data, size), kInputs));
-  std::optional<tex::CsvTable> t;
-  if (!accepts([&] { t = tex::readCsvTable(path); })) return 0;
+  std::optional<twofacets::CsvTable> t;
+  if (!accepts([&] { t = twofacets::readCsvTable(path); })) return 0;
   for (const auto& row : t->rows)
     require(row.size() == t->header.size(), "a row of another width than the header");
   for (std::size_t r = 0; r < t->rows.size(); ++r)

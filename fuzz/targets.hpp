@@ -36,8 +36,8 @@ int fuzzGame(const std::uint8_t* data, std::size_t size);         // game::loadG
 
 // Readers of the files the suite writes and reads back (fuzz/csv_targets.cpp). All but
 // fuzzSeal seal the input as its writer would, so the fuzzer gets past the hash.
-int fuzzCsv(const std::uint8_t* data, std::size_t size);       // study::parseCsv
-int fuzzCsvTable(const std::uint8_t* data, std::size_t size);  // tex::readCsvTable
+int fuzzCsv(const std::uint8_t* data, std::size_t size);       // twofacets::parseCsv
+int fuzzCsvTable(const std::uint8_t* data, std::size_t size);  // twofacets::readCsvTable
 int fuzzEpochs(const std::uint8_t* data, std::size_t size);    // claims::readEpochTable (and its manifest)
 int fuzzChunk(const std::uint8_t* data, std::size_t size);     // chunkProblem, checkedChunkBody
 int fuzzManifest(const std::uint8_t* data, std::size_t size);  // readCheckedEpochs's manifest checks

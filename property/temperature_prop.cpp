@@ -8,7 +8,7 @@
 #include "config/spec.hpp"
 #include "generators.hpp"
 #include "learn/temperature.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 #include "run/runner.hpp"
 
 namespace twofacets {

@@ -1,12 +1,12 @@
 # twofacets::core, the library: everything the command line does is callable from here.
 add_library(twofacets_core
-  core/files.cpp core/seal.cpp core/folder_lock.cpp core/staged_files.cpp run/identity.cpp run/results_check.cpp run/run_folder.cpp run/verify.cpp
+  core/seed_range.cpp io/files.cpp io/seal.cpp io/folder_lock.cpp io/staged_files.cpp run/identity.cpp run/results_check.cpp run/run_folder.cpp run/verify.cpp
   maze/maze.cpp maze/optimal.cpp maze/constraints.cpp
   env/environment.cpp
   explore/boltzmann.cpp explore/recency.cpp
   detect/statistics.cpp detect/detector.cpp
   detect/calibration.cpp
-  config/toml_file.cpp config/settings.cpp config/params.cpp config/spec.cpp
+  io/toml_file.cpp io/toml_table.cpp config/settings.cpp config/params.cpp config/spec.cpp
   run/runner.cpp run/sweep.cpp run/output.cpp)
 target_sources(twofacets_core PRIVATE run/plan.cpp run/chunks.cpp run/sweep_job.cpp run/merge.cpp)
 add_library(twofacets::core ALIAS twofacets_core)
@@ -20,9 +20,9 @@ target_sources(twofacets_core PRIVATE
   claims/curves.cpp claims/root_seed.cpp)
 target_sources(twofacets_core PRIVATE claims/steps_table.cpp)  # steps.csv read back (issue 14 item 3)
 target_sources(twofacets_core PRIVATE maze/generate.cpp
-  study/csv.cpp study/toml_fields.cpp study/register.cpp study/point.cpp study/sensitivity_plan.cpp
+  io/csv.cpp io/register.cpp study/toml_fields.cpp study/point.cpp study/sensitivity_plan.cpp
   study/sensitivity.cpp study/robustness_plan.cpp study/statement_quotes.cpp study/robustness.cpp)  # issue 4 items 6-7
-target_sources(twofacets_core PRIVATE tex/latex.cpp tex/csv_table.cpp tex/claims_table.cpp tex/register_table.cpp
+target_sources(twofacets_core PRIVATE io/latex.cpp io/csv_table.cpp tex/claims_table.cpp tex/register_table.cpp
   tex/figures.cpp tex/provenance.cpp tex/findings.cpp tex/studies.cpp tex/discussion.cpp)  # the generated report (issue 5)
 target_sources(twofacets_core PRIVATE study/mechanism_probe.cpp study/mechanism_plan.cpp study/mechanism.cpp
   tex/mechanism.cpp)  # the mechanism study (issue 13 item 3)

@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/files.hpp"
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
+#include "io/files.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
 #include "run/manifest_document.hpp"
 
 namespace twofacets::test {

@@ -11,8 +11,9 @@
 #include "core/error.hpp"
 #include "config/params.hpp"
 #include "config/spec.hpp"
-#include "config/toml_file.hpp"
-#include "run/format.hpp"
+#include "io/toml_file.hpp"
+#include "io/toml_table.hpp"
+#include "io/number.hpp"
 #include "run/output.hpp"
 
 namespace twofacets::claims {
@@ -20,90 +21,25 @@ namespace {
 
 std::string where(const toml::value& v, const std::string& file) { return tomlWhere(v, file); }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
-// One TOML table with a fixed set of allowed keys: reads values with their types and ranges,
-// and names the file:line:col of the offending value (or of the table, for a missing key).
-class Table {
- public:
-  Table(const toml::value& table, std::string file, std::string context, std::vector<std::string> allowed)
-      : table_(table), file_(std::move(file)), context_(std::move(context)) {
-    std::vector<std::string> keys;
-    for (const auto& [k, v] : table.as_table()) keys.push_back(k);
-    std::sort(keys.begin(), keys.end());
-    for (const auto& k : keys)
-      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
-        fail(table.at(k), "unknown key '" + k + "' (allowed: " + joined(allowed) + ")");
-  }
-
-  bool has(const std::string& key) const { return table_.contains(key); }
-  const toml::value& at(const std::string& key) const {
-    if (!has(key)) fail(table_, "missing key '" + key + "'");
-    return table_.at(key);
-  }
-  [[noreturn]] void fail(const toml::value& v, const std::string& why) const {
-    throw InputError(where(v, file_) + ": " + context_ + why);
-  }
-  std::string location() const { return where(table_, file_); }
-
-  std::string text(const std::string& key) const {
-    const auto& v = at(key);
-    if (!v.is_string()) fail(v, "key '" + key + "' must be a string");
-    return v.as_string().str;
-  }
-  std::string optionalText(const std::string& key) const { return has(key) ? text(key) : ""; }
-  std::string choice(const std::string& key, const std::vector<std::string>& options) const {
-    const std::string s = text(key);
-    if (std::find(options.begin(), options.end(), s) == options.end())
-      fail(at(key), "key '" + key + "' must be one of " + joined(options) + " (got '" + s + "')");
-    return s;
-  }
-  double number(const std::string& key) const {
-    const auto& v = at(key);
-    double d = 0.0;
-    if (v.is_floating()) d = v.as_floating();
-    else if (v.is_integer()) d = static_cast<double>(v.as_integer());
-    else fail(v, "key '" + key + "' must be a number");
-    if (!std::isfinite(d)) fail(v, "key '" + key + "' must be finite");
-    return d;
-  }
-  long long integer(const std::string& key) const {
-    const auto& v = at(key);
-    if (!v.is_integer()) fail(v, "key '" + key + "' must be a whole number");
-    return v.as_integer();
-  }
-  void forbid(const std::string& key, const std::string& why) const {
-    if (has(key)) fail(at(key), "key '" + key + "' " + why);
-  }
-
- private:
-  const toml::value& table_;
-  std::string file_;
-  std::string context_;
-};
-
 Family readFamily(const toml::value& root, const std::string& file) {
   if (!root.contains("family")) throw InputError(file + ":1:1: missing table [family]");
   const auto& v = root.at("family");
   if (!v.is_table()) throw InputError(where(v, file) + ": 'family' must be a table");
-  const Table t(v, file, "[family]: ", {"alpha", "bootstrap", "confidence"});
+  const TomlTable t{v, file, "[family]", "[family]: "};
+  t.allowOnly({"alpha", "bootstrap", "confidence"});
   Family f;
   f.alpha = t.number("alpha");
-  if (!(f.alpha > 0.0 && f.alpha < 1.0)) t.fail(t.at("alpha"), "alpha must be in (0, 1)");
+  if (!(f.alpha > 0.0 && f.alpha < 1.0)) t.fail(t.get("alpha"), "alpha must be in (0, 1)");
   const long long b = t.integer("bootstrap");
-  if (b < 100 || b > 10'000'000) t.fail(t.at("bootstrap"), "bootstrap must be in [100, 10000000]");
+  if (b < 100 || b > 10'000'000) t.fail(t.get("bootstrap"), "bootstrap must be in [100, 10000000]");
   f.bootstrap = static_cast<std::uint64_t>(b);
   f.confidence = t.number("confidence");
   if (!(f.confidence > 0.0 && f.confidence < 1.0))
-    t.fail(t.at("confidence"), "confidence must be in (0, 1)");
+    t.fail(t.get("confidence"), "confidence must be in (0, 1)");
   return f;
 }
 
-EpochWindow readWindow(const toml::value& w, const Table& t) {
+EpochWindow readWindow(const toml::value& w, const TomlTable& t) {
   if (!w.is_array() || w.as_array().size() != 2 || !w.as_array()[0].is_integer() ||
       !w.as_array()[1].is_integer())
     t.fail(w, "each window must be [first, last], two whole numbers");
@@ -122,27 +58,27 @@ bool validId(const std::string& id) {
 
 Claim readClaim(const toml::value& v, const std::string& file, std::size_t index) {
   if (!v.is_table()) throw InputError(where(v, file) + ": each claim must be a [[claim]] table");
-  std::string context = "claim " + std::to_string(index + 1) + ": ";
-  if (v.contains("id") && v.at("id").is_string()) context = "claim " + v.at("id").as_string().str + ": ";
-  const Table t(v, file, context,
-                {"id", "family", "figure", "section", "quote", "statement", "scenario", "metric", "summary",
-                 "windows", "kind", "agents", "direction", "threshold", "min_effect", "paper_effect", "test",
-                 "test_reason", "optimal_steps", "tolerance", "run_length"});
+  std::string name = "claim " + std::to_string(index + 1);
+  if (v.contains("id") && v.at("id").is_string()) name = "claim " + v.at("id").as_string().str;
+  const TomlTable t{v, file, name, name + ": "};
+  t.allowOnly({"id", "family", "figure", "section", "quote", "statement", "scenario", "metric", "summary", "windows",
+               "kind", "agents", "direction", "threshold", "min_effect", "paper_effect", "test", "test_reason",
+               "optimal_steps", "tolerance", "run_length"});
   Claim c;
-  c.where = t.location();
+  c.where = t.where();
   c.id = t.text("id");
-  if (!validId(c.id)) t.fail(t.at("id"), "id must be letters, digits, '_', '-' or '.'");
+  if (!validId(c.id)) t.fail(t.get("id"), "id must be letters, digits, '_', '-' or '.'");
   c.figure = t.optionalText("figure");
   c.section = t.optionalText("section");
   c.quote = t.optionalText("quote");
   c.testReason = t.optionalText("test_reason");
   c.statement = t.text("statement");
-  if (c.statement.empty()) t.fail(t.at("statement"), "statement must not be empty");
+  if (c.statement.empty()) t.fail(t.get("statement"), "statement must not be empty");
   if (t.has("family")) c.family = t.choice("family", {kPaperFamily, kTextbookFamily});
   // A scenario of the spec by name; checkClaimScenarios resolves it (its budget decides
   // between epochs.csv and steps.csv).
   c.scenario = t.text("scenario");
-  if (!validId(c.scenario)) t.fail(t.at("scenario"), "scenario must be a scenario name (letters, digits, '_', '-' or '.')");
+  if (!validId(c.scenario)) t.fail(t.get("scenario"), "scenario must be a scenario name (letters, digits, '_', '-' or '.')");
 
   const std::string metric = t.choice("metric", {"steps", "estimation_error", "capped", "goals"});
   c.metric = metric == "steps"    ? Metric::steps
@@ -156,11 +92,11 @@ Claim readClaim(const toml::value& v, const std::string& file, std::size_t index
                                     : Summary::adaptationEpoch;
   // total sums a count over time steps; the epoch metrics are averaged over epochs.
   if (c.summary == Summary::total && c.metric != Metric::goals)
-    t.fail(t.at("summary"), "summary 'total' needs metric 'goals'");
+    t.fail(t.get("summary"), "summary 'total' needs metric 'goals'");
   if (c.summary == Summary::adaptationEpoch && c.metric == Metric::goals)
-    t.fail(t.at("summary"), "summary 'adaptation_epoch' needs metric 'steps'");
+    t.fail(t.get("summary"), "summary 'adaptation_epoch' needs metric 'steps'");
 
-  const auto& windows = t.at("windows");
+  const auto& windows = t.get("windows");
   if (!windows.is_array()) t.fail(windows, "windows must be an array of [first, last] pairs");
   for (const auto& w : windows.as_array()) c.windows.push_back(readWindow(w, t));
   const std::size_t wanted = c.summary == Summary::change ? 2 : 1;
@@ -170,7 +106,7 @@ Claim readClaim(const toml::value& v, const std::string& file, std::size_t index
 
   const std::string kind = t.choice("kind", {"compare", "threshold", "within"});
   c.kind = kind == "compare" ? Kind::compare : kind == "threshold" ? Kind::threshold : Kind::within;
-  const auto& agents = t.at("agents");
+  const auto& agents = t.get("agents");
   if (!agents.is_array()) t.fail(agents, "agents must be an array of preset names");
   for (const auto& a : agents.as_array()) {
     if (!a.is_string() || a.as_string().str.empty() || a.as_string().str.find('/') != std::string::npos)
@@ -183,19 +119,19 @@ Claim readClaim(const toml::value& v, const std::string& file, std::size_t index
                        (agentsWanted == 1 ? "" : "s") + ", got " + std::to_string(c.agents.size()));
   if (c.kind == Kind::compare && c.agents[0] == c.agents[1]) t.fail(agents, "the two agents must differ");
   if (c.kind == Kind::within && c.summary != Summary::change)
-    t.fail(t.at("summary"), "kind 'within' needs summary 'change'");
+    t.fail(t.get("summary"), "kind 'within' needs summary 'change'");
 
   c.direction = t.choice("direction", {"greater", "less"}) == "greater" ? Direction::greater : Direction::less;
   if (c.kind == Kind::threshold) c.threshold = t.number("threshold");
   else t.forbid("threshold", "applies to kind 'threshold' only");
   if (t.has("min_effect")) {
     c.minEffect = t.number("min_effect");
-    if (c.minEffect < 0.0) t.fail(t.at("min_effect"), "min_effect must be >= 0 (it applies in the claimed direction)");
+    if (c.minEffect < 0.0) t.fail(t.get("min_effect"), "min_effect must be >= 0 (it applies in the claimed direction)");
   }
   if (t.has("paper_effect")) {
     const double e = t.number("paper_effect");
     if (!(stats::directionSign(c.direction) * e > c.minEffect))
-      t.fail(t.at("paper_effect"), "paper_effect must lie beyond min_effect in the claimed direction (" +
+      t.fail(t.get("paper_effect"), "paper_effect must lie beyond min_effect in the claimed direction (" +
                                        std::string(c.direction == Direction::greater ? "> " : "< -") +
                                        formatDouble(c.minEffect) + ")");
     c.paperEffect = e;
@@ -207,15 +143,15 @@ Claim readClaim(const toml::value& v, const std::string& file, std::size_t index
   }
 
   if (c.summary == Summary::adaptationEpoch) {
-    if (c.metric != Metric::steps) t.fail(t.at("metric"), "summary 'adaptation_epoch' needs metric 'steps'");
+    if (c.metric != Metric::steps) t.fail(t.get("metric"), "summary 'adaptation_epoch' needs metric 'steps'");
     const long long opt = t.integer("optimal_steps");
-    if (opt < 1 || opt > 1'000'000) t.fail(t.at("optimal_steps"), "optimal_steps must be >= 1");
+    if (opt < 1 || opt > 1'000'000) t.fail(t.get("optimal_steps"), "optimal_steps must be >= 1");
     c.optimalSteps = static_cast<int>(opt);
     c.tolerance = t.number("tolerance");
-    if (c.tolerance < 1.0) t.fail(t.at("tolerance"), "tolerance must be >= 1");
+    if (c.tolerance < 1.0) t.fail(t.get("tolerance"), "tolerance must be >= 1");
     const long long run = t.integer("run_length");
     const long long span = c.windows[0].last - c.windows[0].first + 1;
-    if (run < 1 || run > span) t.fail(t.at("run_length"), "run_length must be in [1, the window's length]");
+    if (run < 1 || run > span) t.fail(t.get("run_length"), "run_length must be in [1, the window's length]");
     c.runLength = static_cast<int>(run);
   } else {
     for (const char* key : {"optimal_steps", "tolerance", "run_length"})
@@ -228,10 +164,7 @@ Claim readClaim(const toml::value& v, const std::string& file, std::size_t index
 
 ClaimsFile readClaimsFile(const std::string& path) {
   const toml::value root = parseTomlFile(path, path + ": cannot open the claims file");
-  {
-    const Table top(root, path, "", {"family", "claim"});
-    (void)top;
-  }
+  TomlTable{root, path, "the claims file"}.allowOnly({"family", "claim"});
   ClaimsFile f;
   f.path = path;
   f.sha256 = sha256File(path);

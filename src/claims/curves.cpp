@@ -1,6 +1,6 @@
 #include "claims/curves.hpp"
 
-#include "core/seal.hpp"
+#include "io/seal.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "claims/parallel.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 #include "stats/bootstrap.hpp"
 #include "stats/descriptive.hpp"
 #include "stats/resampled_location.hpp"

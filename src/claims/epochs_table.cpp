@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "core/files.hpp"
+#include "io/files.hpp"
 #include "run/results_check.hpp"
 
 #include "core/error.hpp"

@@ -1,14 +1,15 @@
 #include "claims/report.hpp"
 
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
 
 #include <cmath>
 
 #include <nlohmann/json.hpp>
 
-#include "run/format.hpp"
-#include "twofacets/version_info.hpp"
+#include "io/csv.hpp"
+#include "io/number.hpp"
+#include "io/manifest.hpp"
 
 namespace twofacets::claims {
 namespace {
@@ -79,15 +80,6 @@ const char* testDescription(Test t) {
 
 }  // namespace
 
-std::string csvQuote(const std::string& field) {
-  std::string out = "\"";
-  for (char c : field) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string sidecarPath(const std::string& csvPath) {
   const std::string ext = ".csv";
   if (csvPath.size() > ext.size() && csvPath.compare(csvPath.size() - ext.size(), ext.size(), ext) == 0)
@@ -123,10 +115,7 @@ std::string evaluationInputs(const Evaluation& ev) {
 
 std::string claimsJson(const Evaluation& ev) {
   const auto& fam = ev.file.family;
-  ordered_json j;
-  j["tool"] = "twofacets claims";
-  j["version"] = build::kVersion;
-  j["git_commit"] = build::kGitCommit;
+  ordered_json j = manifestHead("twofacets claims");
   j["claims_file"] = ev.file.path;
   j["claims_sha256"] = ev.file.sha256;
   j["results_dir"] = ev.resultsDir;

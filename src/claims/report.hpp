@@ -39,7 +39,4 @@ std::string aaCsv(const std::vector<AaRow>& rows, double alpha, const std::strin
 // "x.csv" -> "x.json"; any other name gets ".json" appended.
 std::string sidecarPath(const std::string& csvPath);
 
-// RFC 4180 quoting: the field in double quotes, inner quotes doubled.
-std::string csvQuote(const std::string& field);
-
 }  // namespace twofacets::claims

@@ -5,8 +5,8 @@
 #include <string_view>
 
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/seal.hpp"
+#include "io/files.hpp"
+#include "io/seal.hpp"
 #include "run/results_check.hpp"
 
 namespace twofacets::claims {

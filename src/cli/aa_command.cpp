@@ -5,7 +5,7 @@
 #include "claims/parallel.hpp"
 #include "claims/report.hpp"
 #include "cli/commands.hpp"
-#include "core/seal.hpp"
+#include "io/seal.hpp"
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
 #include "run/output.hpp"

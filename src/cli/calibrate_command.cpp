@@ -6,9 +6,9 @@
 #include "cli/common_flags.hpp"
 #include "config/spec.hpp"
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/seal.hpp"
-#include "run/format.hpp"
+#include "io/files.hpp"
+#include "io/seal.hpp"
+#include "io/number.hpp"
 #include "detect/calibration.hpp"
 
 namespace twofacets::cli {

@@ -4,7 +4,7 @@
 #include "claims/report.hpp"
 #include "cli/commands.hpp"
 #include "cli/common_flags.hpp"
-#include "core/staged_files.hpp"
+#include "io/staged_files.hpp"
 #include "run/output.hpp"
 
 namespace twofacets::cli {

@@ -10,7 +10,7 @@
 #include "claims/root_seed.hpp"
 #include "config/spec.hpp"
 #include "core/error.hpp"
-#include "core/files.hpp"
+#include "io/files.hpp"
 
 namespace twofacets::cli {
 

@@ -7,9 +7,9 @@
 #include "cli/commands.hpp"
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/seal.hpp"
-#include "core/staged_files.hpp"
+#include "io/files.hpp"
+#include "io/seal.hpp"
+#include "io/staged_files.hpp"
 #include "study/cross.hpp"
 
 namespace twofacets::cli {
@@ -36,8 +36,8 @@ Action addCross(CLI::App& app) {
     const ResultsInputs in = resolveResultsFlags(*o, o->powerReplicates, "--power-replicates", true);
     const study::CrossPlan plan = study::loadCrossPlan(o->plan, specDir(o->spec));
     const claims::ClaimsFile swapped = study::crossClaims(in.claims, plan);
-    std::optional<tex::CsvTable> paper;
-    if (!o->verdicts.empty()) paper = tex::readCsvTable(o->verdicts);  // before any work: a bad file fails fast
+    std::optional<twofacets::CsvTable> paper;
+    if (!o->verdicts.empty()) paper = twofacets::readCsvTable(o->verdicts);  // before any work: a bad file fails fast
     claims::EvaluateOptions options;
     options.rootSeed = in.rootSeed;
     options.powerReplicates = o->powerReplicates;
@@ -46,7 +46,7 @@ Action addCross(CLI::App& app) {
     const auto ev = claims::evaluateClaims(swapped, o->results, options);
     const std::string csv = claims::claimsCsv(ev);
     std::string table;  // made before anything is written: a bad --verdicts leaves no output
-    if (paper) table = study::crossTableTex(plan, *paper, tex::csvTableOf(std::string(unsealCsv(csv, o->out).body), o->out));
+    if (paper) table = study::crossTableTex(plan, *paper, twofacets::csvTableOf(std::string(unsealCsv(csv, o->out).body), o->out));
     createParentFolder(o->out, "--out");
     if (!o->tex.empty()) createParentFolder(o->tex, "--tex");
     writeFilesTogether({{o->out, csv}, {claims::sidecarPath(o->out), claims::claimsJson(ev)}});

@@ -3,8 +3,8 @@
 
 #include "claims/curves.hpp"
 #include "cli/commands.hpp"
-#include "core/seal.hpp"
-#include "core/staged_files.hpp"
+#include "io/seal.hpp"
+#include "io/staged_files.hpp"
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
 #include "run/output.hpp"

@@ -8,7 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
-#include "core/staged_files.hpp"
+#include "io/staged_files.hpp"
 #include "game/study.hpp"
 #include "game/tex.hpp"
 #include "tex/figures.hpp"
@@ -56,9 +56,7 @@ Action addGame(CLI::App& app, const std::vector<std::string>& argv) {
     std::vector<game::AgentResult> results;
     for (const auto& name : plan.agents)
       results.push_back(game::playAgent(plan, game::resolveGameAgent(spec, name, plan.game), seeds, options));
-    StagedFiles staged(o->out);
-    for (auto& [name, content] : game::gameStudyFiles(plan, results, options, seeds, argv, spec)) staged.add(name, content);
-    staged.commit(refuseHeld);
+    writeFiles(o->out, game::gameStudyFiles(plan, results, options, seeds, argv, spec), refuseHeld);
     return 0;
   };
 }
@@ -74,9 +72,7 @@ Action addGameTex(CLI::App& app) {
   return [o]() -> int {
     const game::GamePlan plan = game::loadGamePlan(o->plan, specDir(o->spec));
     const auto files = game::gameTexFiles(plan, o->results, tex::readLegends(o->legends), o->legends);
-    StagedFiles staged(o->out);
-    for (const auto& [name, content] : files) staged.add(name, content);
-    staged.commit();
+    writeFiles(o->out, files);
     return 0;
   };
 }

@@ -8,7 +8,7 @@
 #include "cli/common_flags.hpp"
 #include "config/spec.hpp"
 #include "core/error.hpp"
-#include "core/seal.hpp"
+#include "io/seal.hpp"
 #include "run/identity.hpp"
 #include "run/output.hpp"
 #include "run/run_folder.hpp"

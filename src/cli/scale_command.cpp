@@ -9,15 +9,16 @@
 #include "cli/common_flags.hpp"
 #include "cli/study_flags.hpp"
 #include "core/error.hpp"
-#include "core/staged_files.hpp"
-#include "run/format.hpp"
+#include "io/staged_files.hpp"
+#include "io/number.hpp"
 #include "run/plan.hpp"
 #include "study/robustness.hpp"
 #include "study/scale.hpp"
+#include "io/gnuplot.hpp"
 #include "tex/claims_table.hpp"
-#include "tex/csv_table.hpp"
+#include "io/csv_table.hpp"
 #include "tex/figures.hpp"
-#include "tex/latex.hpp"
+#include "io/latex.hpp"
 
 namespace twofacets::cli {
 namespace {
@@ -70,8 +71,8 @@ Action addScaleTex(CLI::App& app) {
     ctx.specDir = specFolder;
     const auto plan = study::loadScalePlan(f->plan, figures, afterStems(ctx));
     const auto legends = tex::readLegends(f->legends);
-    const auto verdicts = tex::readCsvTable(f->study + "/claims.csv");
-    const auto summary = tex::readCsvTable(f->study + "/summary.csv");
+    const auto verdicts = twofacets::readCsvTable(f->study + "/claims.csv");
+    const auto summary = twofacets::readCsvTable(f->study + "/summary.csv");
 
     std::string defs, table;
     int reproduced = 0, notReproduced = 0, inconclusive = 0;
@@ -147,9 +148,7 @@ Action addScaleTex(CLI::App& app) {
       for (std::size_t i = 0; i < agents.size(); ++i) {
         const auto it = legends.find(agents[i]);
         if (it == legends.end()) throw InputError(f->legends + ": no legend label for " + agents[i]);
-        std::string label;
-        for (const char c : it->second) label += c == '\\' ? std::string("\\\\") : c == '"' ? std::string("\\\"") : std::string(1, c);
-        panels += "labels_" + std::string(scenario) + "[" + std::to_string(i + 1) + "] = \"" + label + "\"\n";
+        panels += "labels_" + std::string(scenario) + "[" + std::to_string(i + 1) + "] = " + gnuplotString(it->second) + "\n";
       }
       for (std::size_t k = 0; k < panelList.size(); ++k) {
         if (panelList[k].first != scenario) continue;
@@ -170,9 +169,7 @@ Action addScaleTex(CLI::App& app) {
     files["scale.tex"] = tex::header("Scale study", f->study) + defs;
     files["scale-table.tex"] = tex::header("Rows of the scale claims table", f->study + "/claims.csv") + table;
     files["fig/scale-panels.gp"] = panels;
-    StagedFiles staged(f->out);
-    for (const auto& [name, content] : files) staged.add(name, content);
-    staged.commit();
+    writeFiles(f->out, files);
     return 0;
   };
 }

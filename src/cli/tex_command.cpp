@@ -6,9 +6,9 @@
 
 #include "claims/claims_file.hpp"
 #include "cli/commands.hpp"
-#include "core/files.hpp"
-#include "core/seal.hpp"
-#include "core/staged_files.hpp"
+#include "io/files.hpp"
+#include "io/seal.hpp"
+#include "io/staged_files.hpp"
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
 #include "run/output.hpp"
@@ -17,7 +17,7 @@
 #include "tex/discussion.hpp"
 #include "tex/figures.hpp"
 #include "tex/findings.hpp"
-#include "tex/latex.hpp"
+#include "io/latex.hpp"
 #include "tex/mechanism.hpp"
 #include "tex/stochastic.hpp"
 #include "tex/provenance.hpp"
@@ -34,13 +34,6 @@ struct TexOptions {
   std::vector<std::string> manifests, values;
   std::string facets, confirm, shares;
 };
-
-// Every file of the command, or none (core/staged_files.hpp).
-void writeAll(const std::string& out, const tex::Files& files) {
-  StagedFiles staged(out);
-  for (const auto& [name, content] : files) staged.add(name, content);
-  staged.commit();
-}
 
 std::string withHeader(const std::string& what, const std::string& inputs, const std::string& body) {
   return tex::header(what, inputs) + body;
@@ -114,10 +107,10 @@ Action addTex(CLI::App& app) {
       // The paper's tables from the paper's family; the textbook's family in a table of its own.
       const auto all = claims::readClaimsFile(claimsFile);
       const auto claims = claims::paperFamily(all);
-      const auto allVerdicts = tex::readCsvTable(o->verdicts);
+      const auto allVerdicts = twofacets::readCsvTable(o->verdicts);
       const auto verdicts = tex::familyRows(allVerdicts, claims::kPaperFamily);
-      std::optional<tex::CsvTable> aa;
-      if (!o->aa.empty()) aa = tex::readCsvTable(o->aa);
+      std::optional<twofacets::CsvTable> aa;
+      if (!o->aa.empty()) aa = twofacets::readCsvTable(o->aa);
       const auto t = tex::claimsTex(claims, verdicts, aa ? &*aa : nullptr);
       const std::string inputs = o->verdicts + " and " + claimsFile;
       files["claims.tex"] = withHeader("Verdicts, one entry per claim", inputs, t.defs);
@@ -143,12 +136,12 @@ Action addTex(CLI::App& app) {
       files["findings.tex"] =
           tex::findingsTex(o->findings, o->results) + tex::calibrationTex(o->calibration);
     } else if (sens->parsed()) {
-      const auto t = tex::sensitivityTex(tex::readCsvTable(o->study + "/readings.csv"),
-                                         tex::readCsvTable(o->study + "/table.csv"));
+      const auto t = tex::sensitivityTex(twofacets::readCsvTable(o->study + "/readings.csv"),
+                                         twofacets::readCsvTable(o->study + "/table.csv"));
       files["sensitivity.tex"] = withHeader("Sensitivity study", o->study, t.defs);
       files["sensitivity-table.tex"] = withHeader("Rows: readings", o->study + "/readings.csv", t.table);
-      const auto c = tex::confirmTex(tex::readCsvTable(o->study + "/confirm.csv"),
-                                     tex::readCsvTable(o->study + "/confirm-verdicts.csv"));
+      const auto c = tex::confirmTex(twofacets::readCsvTable(o->study + "/confirm.csv"),
+                                     twofacets::readCsvTable(o->study + "/confirm-verdicts.csv"));
       files["sensitivity-confirm.tex"] = withHeader("Rows: readings confirmed on fresh seeds (Y1a)",
                                                     o->study + "/confirm.csv", c.table);
       files["sensitivity.tex"] += c.defs;
@@ -158,7 +151,7 @@ Action addTex(CLI::App& app) {
       for (const char* table : {"/readings.csv", "/table.csv"}) inputs.add("table_sha256", sha256File(o->study + table));
       files["fig/sensitivity.csv"] = sealCsv(t.heatmap, inputs.hex());
     } else if (mech->parsed()) {
-      const auto t = tex::mechanismTex(tex::readCsvTable(o->study + "/grid.csv"), tex::readCsvTable(o->study + "/pairs.csv"));
+      const auto t = tex::mechanismTex(twofacets::readCsvTable(o->study + "/grid.csv"), twofacets::readCsvTable(o->study + "/pairs.csv"));
       files["mechanism.tex"] = withHeader("Mechanism study", o->study, t.defs);
       InputsHash inputs;  // gnuplot reads it; the Makefile verifies it first
       inputs.add("format", "twofacets tex mechanism v1");
@@ -166,28 +159,28 @@ Action addTex(CLI::App& app) {
       files["fig/mechanism.csv"] = sealCsv(t.heatmap, inputs.hex());
       files["fig/mechanism-panels.gp"] = t.panels;
     } else if (slip->parsed()) {
-      const auto t = tex::stochasticTex(tex::readCsvTable(o->study + "/table.csv"),
-                                        tex::readCsvTable(o->study + "/verdicts.csv"),
-                                        tex::readCsvTable(o->study + "/alarms.csv"));
+      const auto t = tex::stochasticTex(twofacets::readCsvTable(o->study + "/table.csv"),
+                                        twofacets::readCsvTable(o->study + "/verdicts.csv"),
+                                        twofacets::readCsvTable(o->study + "/alarms.csv"));
       files["stochastic.tex"] = withHeader("Stochastic mazes", o->study, t.defs);
       files["stochastic-verdicts.tex"] = withHeader("Rows: verdicts at each slip", o->study + "/verdicts.csv", t.verdicts);
       files["stochastic-alarms.tex"] = withHeader("Rows: false alarms", o->study + "/alarms.csv", t.alarms);
     } else if (rob->parsed()) {
       files["robustness.tex"] =
-          withHeader("Robustness study", o->study, tex::robustnessTex(tex::readCsvTable(o->study + "/shares.csv")));
+          withHeader("Robustness study", o->study, tex::robustnessTex(twofacets::readCsvTable(o->study + "/shares.csv")));
     }
     if (disc->parsed()) {
-      std::optional<tex::CsvTable> confirm, shares;
-      if (!o->confirm.empty()) confirm = tex::readCsvTable(o->confirm);
-      if (!o->shares.empty()) shares = tex::readCsvTable(o->shares);
-      const auto t = tex::discussionTex(tex::readFacets(o->facets), o->facets, tex::readCsvTable(o->verdicts), confirm,
+      std::optional<twofacets::CsvTable> confirm, shares;
+      if (!o->confirm.empty()) confirm = twofacets::readCsvTable(o->confirm);
+      if (!o->shares.empty()) shares = twofacets::readCsvTable(o->shares);
+      const auto t = tex::discussionTex(tex::readFacets(o->facets), o->facets, twofacets::readCsvTable(o->verdicts), confirm,
                                         shares);
       const std::string inputs = o->facets + ", " + o->verdicts + (confirm ? ", " + o->confirm : "") +
                                  (shares ? ", " + o->shares : "");
       files["discussion.tex"] = withHeader("Discussion: the claims by facet", inputs, t.defs);
       files["discussion-table.tex"] = withHeader("Rows of the facets table", inputs, t.table);
     }
-    writeAll(o->out, files);
+    writeFiles(o->out, files);
     return 0;
   };
 }

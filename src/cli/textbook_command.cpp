@@ -7,8 +7,8 @@
 #include "cli/commands.hpp"
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/staged_files.hpp"
+#include "io/files.hpp"
+#include "io/staged_files.hpp"
 #include "tex/figures.hpp"
 #include "textbook/curves.hpp"
 #include "textbook/plan.hpp"
@@ -31,13 +31,6 @@ void addLegendsFlag(CLI::App* cmd, TextbookOptions& o) {
   cmd->add_option("--legends", o.legends, "Legend labels per agent preset")->capture_default_str();
 }
 
-// Every file of the command, or none (core/staged_files.hpp).
-void writeAll(const std::string& out, const textbook::Files& files) {
-  StagedFiles staged(out);
-  for (const auto& [name, content] : files) staged.add(name, content);
-  staged.commit();
-}
-
 // The SHA-256 of each agent's steps.csv of `scenario`, in the plan's order: what the curves of
 // the scenario are sealed with (textbook::curvesInputs).
 std::vector<std::string> stepsHashes(const textbook::TextbookPlan& plan, const std::string& results, const std::string& scenario) {
@@ -57,7 +50,7 @@ Action addTextbookPlan(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder (the report's gen/)")->required();
   return [o]() -> int {
     const auto plan = textbook::loadTextbookPlan(o->plan, specDir(o->spec));
-    writeAll(o->out, textbook::textbookPlanFiles(plan, tex::readLegends(o->legends), o->legends));
+    writeFiles(o->out, textbook::textbookPlanFiles(plan, tex::readLegends(o->legends), o->legends));
     return 0;
   };
 }
@@ -88,7 +81,7 @@ Action addTextbookCurves(CLI::App& app) {
       files[textbook::curvesFileName(scenario.name)] =
           textbook::textbookCurvesCsv(curves, textbook::curvesInputs(plan, scenario.name, hashes));
     }
-    writeAll(o->out, files);
+    writeFiles(o->out, files);
     return 0;
   };
 }
@@ -110,7 +103,7 @@ Action addTextbookTex(CLI::App& app) {
       curves[s.name] = textbook::readTextbookCurves(dir + "/" + textbook::curvesFileName(s.name),
                                                     textbook::curvesInputs(plan, s.name, stepsHashes(plan, o->results, s.name)),
                                                     plan, s.name);
-    writeAll(o->out, textbook::textbookTex(plan, curves, tex::readLegends(o->legends), o->legends));
+    writeFiles(o->out, textbook::textbookTex(plan, curves, tex::readLegends(o->legends), o->legends));
     return 0;
   };
 }

@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
 #include "core/error.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 
 namespace twofacets {
 namespace {

@@ -5,7 +5,7 @@
 
 
 #include "core/error.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 
 namespace twofacets {
 

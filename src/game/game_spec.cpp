@@ -5,15 +5,14 @@
 #include <stdexcept>
 
 #include "config/params.hpp"
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "study/toml_fields.hpp"
+#include "io/files.hpp"
+#include "io/toml_table.hpp"
 
 namespace twofacets::game {
 namespace {
 
-using study::TomlTable;
 
 // Above this the per-seed records of a study (one byte per round and action) stop being small.
 constexpr long long kMaxRounds = 1'000'000;

@@ -10,22 +10,21 @@
 
 #include "claims/parallel.hpp"
 #include "claims/report.hpp"
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
+#include "io/files.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
 #include "game/play.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 #include "stats/descriptive.hpp"
 #include "stats/holm.hpp"
 #include "study/toml_fields.hpp"
-#include "twofacets/version_info.hpp"
+#include "io/manifest.hpp"
 
 namespace twofacets::game {
 namespace {
 
-using study::TomlTable;
 namespace fs = std::filesystem;
 
 std::string besidePlan(const std::string& plan, const std::string& relative) {
@@ -57,7 +56,7 @@ GameClaimsFile loadGameClaims(const std::string& path, const GameSpec& game, con
     GameClaim g;
     claims::Claim& c = g.claim;
     c.id = t.text("id");
-    if (!study::isFileNameSafe(c.id)) t.fail(t.get("id"), "id '" + c.id + "' must be letters, digits, '.', '_' or '-'");
+    if (!isFileNameSafe(c.id)) t.fail(t.get("id"), "id '" + c.id + "' must be letters, digits, '.', '_' or '-'");
     if (!ids.insert(c.id).second) t.fail(t.get("id"), "claim id '" + c.id + "' is used twice");
     c.where = tomlWhere(*cv, path);
     c.statement = t.text("statement");
@@ -309,10 +308,7 @@ std::map<std::string, std::string> gameStudyFiles(const GamePlan& plan, const st
   const claims::Evaluation ev = evaluateGameClaims(plan, results, options, sha256Hex(files["seeds.csv"]));
   files["claims.csv"] = claims::claimsCsv(ev);
 
-  nlohmann::ordered_json m;
-  m["tool"] = "twofacets game";
-  m["version"] = build::kVersion;
-  m["git_commit"] = build::kGitCommit;
+  nlohmann::ordered_json m = manifestHead("twofacets game");
   m["command"] = command;
   m["plan"] = plan.path;
   m["game"] = plan.game.name;

@@ -5,24 +5,19 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
+#include "io/files.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
 #include "stats/descriptive.hpp"
-#include "study/csv.hpp"
-#include "tex/latex.hpp"
+#include "io/csv_table.hpp"
+#include "io/gnuplot.hpp"
+#include "io/latex.hpp"
 
 namespace twofacets::game {
 namespace {
 
 using tex::define;
 using tex::number;
-
-std::string gpString(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
 
 // A study file's body, its seal checked and equal to the manifest's record of it.
 std::string checkedBody(const std::string& dir, const std::string& name, const nlohmann::ordered_json& manifest) {
@@ -36,17 +31,6 @@ std::string checkedBody(const std::string& dir, const std::string& name, const n
       rec.at("sha256").get<std::string>() != u.seal.sha256)
     throw InputError(path + ": its seal is not the one manifest.json records (a file of another run)");
   return std::string(u.body);
-}
-
-double field(const std::vector<std::string>& row, std::size_t i, const std::string& origin) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(row.at(i), &used);
-    if (used != row.at(i).size()) throw std::invalid_argument("trailing");
-    return v;
-  } catch (const std::exception&) {
-    throw InputError(origin + ": column " + std::to_string(i + 1) + " is not a number");
-  }
 }
 
 std::string letter(std::size_t k) { return std::string(1, static_cast<char>('a' + k)); }
@@ -98,24 +82,21 @@ std::map<std::string, std::string> gameTexFiles(const GamePlan& plan, const std:
 
     // Per agent, from seeds.csv: mean re-coordination over the switches, the share censored,
     // the payoff of the first segment, detections per seed.
-    const auto rows = study::parseCsv(seedsBody, resultsDir + "/seeds.csv");
+    const CsvTable seedRows = csvTableOf(seedsBody, resultsDir + "/seeds.csv");
+    seedRows.expectHeader(kSeedsHeader, "the game's seeds table");
     for (const auto& agent : plan.agents) {
       std::vector<double> rec, first;
       double censored = 0, detections = 0;
       std::size_t switches = 0, seedsSeen = 0;
-      for (std::size_t i = 1; i < rows.size(); ++i) {
-        const auto& r = rows[i];
-        if (r.size() != 11) throw InputError(resultsDir + "/seeds.csv:" + std::to_string(i + 1) + ": expected 11 fields");
-        if (r[0] != agent) continue;
-        const std::string origin = resultsDir + "/seeds.csv:" + std::to_string(i + 1);
-        const double segment = field(r, 2, origin);
-        detections += field(r, 10, origin);
-        if (segment == 1) {
-          first.push_back(field(r, 6, origin));
+      for (std::size_t r = 0; r < seedRows.rows.size(); ++r) {
+        if (seedRows.text(r, "agent") != agent) continue;
+        detections += seedRows.number(r, "detections");
+        if (seedRows.whole(r, "segment") == 1) {
+          first.push_back(seedRows.number(r, "payoff_mean"));
           ++seedsSeen;
         } else {
-          rec.push_back(field(r, 8, origin));
-          censored += field(r, 9, origin);
+          rec.push_back(seedRows.number(r, "recoordination"));
+          censored += seedRows.number(r, "censored");
           ++switches;
         }
       }
@@ -128,28 +109,27 @@ std::map<std::string, std::string> gameTexFiles(const GamePlan& plan, const std:
     }
 
     // The claims: verdict, effect and interval, adjusted p, power, MDE; and the table's rows.
-    const auto claimRows = study::parseCsv(claimsBody, resultsDir + "/claims.csv");
+    const CsvTable claimRows = csvTableOf(claimsBody, resultsDir + "/claims.csv");
     std::string table;
-    for (std::size_t i = 1; i < claimRows.size(); ++i) {
-      const auto& r = claimRows[i];
-      if (r.size() != 16) throw InputError(resultsDir + "/claims.csv:" + std::to_string(i + 1) + ": expected 16 fields");
-      const std::string origin = resultsDir + "/claims.csv:" + std::to_string(i + 1);
-      const std::string& id = r[0];
-      std::string verdict = r[2];
+    for (std::size_t r = 0; r < claimRows.rows.size(); ++r) {
+      const std::string& id = claimRows.text(r, "claim");
+      std::string verdict = claimRows.text(r, "verdict");
       for (char& c : verdict)
         if (c == '_') c = ' ';
+      const double effect = claimRows.number(r, "effect"), low = claimRows.number(r, "ci_low"),
+                   high = claimRows.number(r, "ci_high"), p = claimRows.number(r, "p_adjusted"),
+                   power = claimRows.number(r, "power"), mde = claimRows.number(r, "mde");
       out += define("game", id + "-verdict", verdict);
-      out += define("game", id + "-effect", number(field(r, 6, origin)));
+      out += define("game", id + "-effect", number(effect));
       std::string ci = "[";  // appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict) on that
-      ci += number(field(r, 7, origin)) + ", " + number(field(r, 8, origin)) + "]";
+      ci += number(low) + ", " + number(high) + "]";
       out += define("game", id + "-ci", ci);
-      out += define("game", id + "-p", tex::pValue(field(r, 5, origin)));
-      out += define("game", id + "-power", number(field(r, 10, origin), 2));
-      out += define("game", id + "-mde", number(field(r, 12, origin)));
-      table += tex::escape(id) + " & " + tex::escape(r[1]) + " & " + number(field(r, 6, origin)) + " [" +
-               number(field(r, 7, origin)) + ", " + number(field(r, 8, origin)) + "] & " + tex::pValue(field(r, 5, origin)) +
-               " & " + number(field(r, 10, origin), 2) + " & " + number(field(r, 12, origin)) + " & " + tex::escape(verdict) +
-               " \\\\\n";
+      out += define("game", id + "-p", tex::pValue(p));
+      out += define("game", id + "-power", number(power, 2));
+      out += define("game", id + "-mde", number(mde));
+      table += tex::escape(id) + " & " + tex::escape(claimRows.text(r, "statement")) + " & " + number(effect) + " [" +
+               number(low) + ", " + number(high) + "] & " + tex::pValue(p) + " & " + number(power, 2) + " & " +
+               number(mde) + " & " + tex::escape(verdict) + " \\\\\n";
     }
     std::map<std::string, std::string> files;
     files["game.tex"] = out;
@@ -162,13 +142,13 @@ std::map<std::string, std::string> gameTexFiles(const GamePlan& plan, const std:
         spaced += ' ';
         spaced += std::to_string(plan.game.segments[j].fromRound);
       }
-      gp += "switches = " + gpString(spaced) + "\n";
+      gp += "switches = " + gnuplotString(spaced) + "\n";
       for (std::size_t i = 0; i < plan.panels[k].size(); ++i) {
         const std::string& agent = plan.panels[k][i];
         const auto it = legends.find(agent);
         if (it == legends.end()) throw InputError(legendsFile + ": no legend for agent '" + agent + "' of the game's figure");
-        gp += "agent" + std::to_string(i + 1) + " = " + gpString(agent) + "\nlabel" + std::to_string(i + 1) + " = " +
-              gpString(it->second) + "\n";
+        gp += "agent" + std::to_string(i + 1) + " = " + gnuplotString(agent) + "\nlabel" + std::to_string(i + 1) + " = " +
+              gnuplotString(it->second) + "\n";
       }
       files["fig/game-" + letter(k) + ".gp"] = gp;
     }

@@ -1,9 +1,10 @@
-#include "study/csv.hpp"
+#include "io/csv.hpp"
 
-#include "claims/report.hpp"
+#include <stdexcept>
+
 #include "core/error.hpp"
 
-namespace twofacets::study {
+namespace twofacets {
 
 std::vector<std::vector<std::string>> parseCsv(const std::string& text, const std::string& origin) {
   std::vector<std::vector<std::string>> records;
@@ -63,8 +64,40 @@ std::string joinCsvHeader(const std::vector<std::string>& fields) {
   return out;
 }
 
-std::string csvField(const std::string& field) {
-  return field.find_first_of(",\"\r\n") == std::string::npos ? field : claims::csvQuote(field);
+std::string csvQuote(const std::string& field) {
+  std::string out = "\"";
+  for (char c : field) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
 }
 
-}  // namespace twofacets::study
+std::string csvField(const std::string& field) {
+  return field.find_first_of(",\"\r\n") == std::string::npos ? field : csvQuote(field);
+}
+
+std::string csvLine(const std::vector<std::string>& fields) {
+  std::string out;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (i) out += ',';
+    out += csvField(fields[i]);
+  }
+  out += '\n';
+  return out;
+}
+
+CsvWriter::CsvWriter(std::string_view header) : columns_(1), text_(header) {
+  for (const char c : header) columns_ += c == ',';
+  text_ += '\n';
+}
+
+CsvWriter& CsvWriter::row(const std::vector<std::string>& fields) {
+  if (fields.size() != columns_)
+    throw std::logic_error("CsvWriter: a row of " + std::to_string(fields.size()) + " fields under a header of " +
+                           std::to_string(columns_) + " columns");
+  text_ += csvLine(fields);
+  return *this;
+}
+
+}  // namespace twofacets

@@ -1,24 +1,28 @@
-#include "tex/csv_table.hpp"
+#include "io/csv_table.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.hpp"
-#include "core/seal.hpp"
-#include "run/output.hpp"
-#include "study/csv.hpp"
+#include "io/files.hpp"
+#include "io/seal.hpp"
+#include "io/csv.hpp"
 
-namespace twofacets::tex {
+namespace twofacets {
 
 CsvTable readCsvTable(const std::string& path) {
   const std::string file = readFileText(path);
   return csvTableOf(std::string(unsealCsv(file, path).body), path);
 }
 
+CsvTable readCsvTable(const std::string& path, std::string_view inputs, const std::string& what) {
+  const std::string file = readFileText(path);
+  return csvTableOf(std::string(unsealCsv(file, path, inputs, what).body), path);
+}
+
 CsvTable csvTableOf(const std::string& body, const std::string& path) {
-  auto records = study::parseCsv(body, path);
+  auto records = parseCsv(body, path);
   if (records.empty()) throw InputError(path + ":1: empty file, expected a header");
   CsvTable t;
   t.path = path;
@@ -53,6 +57,20 @@ double CsvTable::number(std::size_t row, const std::string& name) const {
   return v;
 }
 
+std::int64_t CsvTable::whole(std::size_t row, const std::string& name) const {
+  const std::string& s = text(row, name);
+  std::int64_t v = 0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
+    throw InputError(where(row) + ": column '" + name + "': '" + s + "' is not a whole number");
+  return v;
+}
+
+void CsvTable::expectHeader(std::string_view expected, std::string_view what) const {
+  if (joinCsvHeader(header) != expected)
+    throw InputError(path + ":1: not " + std::string(what) + " (expected the header " + std::string(expected) + ")");
+}
+
 std::string CsvTable::where(std::size_t row) const { return path + ":" + std::to_string(row + 2); }
 
-}  // namespace twofacets::tex
+}  // namespace twofacets

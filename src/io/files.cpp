@@ -1,4 +1,4 @@
-#include "core/files.hpp"
+#include "io/files.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -115,6 +115,14 @@ void writeFileAtomic(const std::string& path, std::string_view content) {
     ::unlink(tmp.c_str());
     writeFailed(path, "cannot rename into place", err);
   }
+}
+
+bool isFileNameSafe(const std::string& id) {
+  if (id.empty() || id.front() == '.') return false;
+  for (char c : id)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-'))
+      return false;
+  return true;
 }
 
 std::string sha256Hex(std::string_view data) {

@@ -27,6 +27,9 @@ std::optional<std::string> readFileIfPresent(const std::string& path, std::uint6
 // folder that cannot be written an InputError; either way the old file, if any, is untouched.
 void writeFileAtomic(const std::string& path, std::string_view content);
 
+// Letters, digits, '.', '_', '-' only, not starting with '.': safe as a file or folder name.
+bool isFileNameSafe(const std::string& id);
+
 // Lower-case hex SHA-256.
 std::string sha256Hex(std::string_view data);
 std::string sha256File(const std::string& path, std::uint64_t limit = kResultsFileLimit);

@@ -1,4 +1,4 @@
-#include "tex/latex.hpp"
+#include "io/latex.hpp"
 
 #include <array>
 #include <cctype>

@@ -1,5 +1,7 @@
 #pragma once
+// Numbers as the suite's files hold them.
 #include <charconv>
+#include <cmath>
 #include <string>
 
 namespace twofacets {
@@ -10,5 +12,8 @@ inline std::string formatDouble(double v) {
   auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, p);
 }
+
+// The same, and "nan" for a value that is not finite (a mean of nothing, a ratio over zero).
+inline std::string formatFinite(double v) { return std::isfinite(v) ? formatDouble(v) : std::string("nan"); }
 
 }  // namespace twofacets

@@ -1,11 +1,11 @@
-#include "core/seal.hpp"
+#include "io/seal.hpp"
 
-#include "core/json_seal.hpp"
+#include "io/json_seal.hpp"
 
 #include <charconv>
 
 #include "core/error.hpp"
-#include "core/files.hpp"
+#include "io/files.hpp"
 
 namespace twofacets {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/staged_files.hpp"
+#include "io/staged_files.hpp"
 
 #include <unistd.h>
 
@@ -6,8 +6,8 @@
 #include <random>
 
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/folder_lock.hpp"
+#include "io/files.hpp"
+#include "io/folder_lock.hpp"
 
 namespace twofacets {
 namespace fs = std::filesystem;
@@ -100,6 +100,12 @@ void StagedFiles::commit(const std::function<void()>& check) {
   for (const auto& [rel, content] : files_) moveInto(staging / rel, fs::path(folder_) / rel);
   std::error_code ec;
   fs::remove_all(staging, ec);
+}
+
+void writeFiles(const std::string& folder, const Files& files, const std::function<void()>& check) {
+  StagedFiles staged(folder);
+  for (const auto& [name, content] : files) staged.add(name, content);
+  staged.commit(check);
 }
 
 void writeFilesTogether(const std::vector<std::pair<std::string, std::string>>& files) {

@@ -8,6 +8,7 @@
 // serialised by a lock; readers take none (each file they read is whole, and the seals of
 // core/seal.hpp and the manifests' records find a folder caught between two commits).
 #include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,11 @@ class StagedFiles {
   std::string folder_;
   std::vector<std::pair<std::string, std::string>> files_;
 };
+
+// Files by path relative to a folder ("claims.tex", "fig/plot.gp"): what a command writes at once.
+using Files = std::map<std::string, std::string>;
+// Every file into FOLDER, or none: a StagedFiles commit (`check` as for commit()).
+void writeFiles(const std::string& folder, const Files& files, const std::function<void()>& check = {});
 
 // Files of one folder (paths with the same parent folder) written as one: a StagedFiles commit.
 void writeFilesTogether(const std::vector<std::pair<std::string, std::string>>& pathsAndContents);

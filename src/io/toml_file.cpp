@@ -1,14 +1,14 @@
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
 
 #include <charconv>
 #include <cstdint>
 #include <new>
 #include <sstream>
 
-#include "config/toml_nesting.hpp"
-#include "config/toml_utf8.hpp"
+#include "io/toml_nesting.hpp"
+#include "io/toml_utf8.hpp"
 #include "core/error.hpp"
-#include "core/files.hpp"
+#include "io/files.hpp"
 
 namespace twofacets {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/error.hpp"
-#include "core/files.hpp"
+#include "io/files.hpp"
 #include "maze/optimal.hpp"
 
 namespace twofacets {

@@ -3,7 +3,7 @@
 #include <charconv>
 
 #include "core/error.hpp"
-#include "core/seal.hpp"
+#include "io/seal.hpp"
 #include "run/output.hpp"
 
 namespace twofacets {

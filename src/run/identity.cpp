@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "core/files.hpp"
-#include "core/seal.hpp"
+#include "io/files.hpp"
+#include "io/seal.hpp"
 
 namespace twofacets {
 

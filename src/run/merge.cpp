@@ -9,10 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
-#include "core/folder_lock.hpp"
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
-#include "core/staged_files.hpp"
+#include "io/folder_lock.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
+#include "io/staged_files.hpp"
 #include "run/manifest_document.hpp"
 #include "run/sweep_job.hpp"
 #include "run/chunks.hpp"

@@ -16,11 +16,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
 #include "run/identity.hpp"
 #include "run/manifest_document.hpp"
-#include "twofacets/version_info.hpp"
+#include "io/manifest.hpp"
 
 namespace twofacets {
 
@@ -114,10 +114,7 @@ std::string runEpochsCsv(const Scenario& scenario, const AgentParams& agent, std
 nlohmann::ordered_json manifestDocument(const RunConfig& c, SeedRange seeds, int threads,
                                         const std::vector<std::string>& argv) {
   using nlohmann::ordered_json;
-  ordered_json j;
-  j["tool"] = "twofacets";
-  j["version"] = build::kVersion;
-  j["git_commit"] = build::kGitCommit;
+  ordered_json j = manifestHead("twofacets");
 #if defined(__clang__)
   j["compiler"] = std::string("clang ") + __clang_version__;
 #else

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "config/spec.hpp"
-#include "core/files.hpp"
+#include "io/files.hpp"
 #include "run/sweep.hpp"
 
 namespace twofacets {

@@ -6,65 +6,14 @@
 #include <toml.hpp>
 
 #include "config/spec.hpp"
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
+#include "io/toml_table.hpp"
 #include "core/error.hpp"
 
 namespace twofacets {
 namespace {
 
 std::string where(const toml::value& v, const std::string& file) { return tomlWhere(v, file); }
-
-// Typed access to one table of the plan; every error names file:line:col.
-class Table {
- public:
-  Table(const toml::value& v, std::string file, std::string what)
-      : v_(v), file_(std::move(file)), what_(std::move(what)) {}
-
-  void allowOnly(const std::set<std::string>& keys) const {
-    for (const auto& [k, val] : v_.as_table())
-      if (keys.count(k) == 0) {
-        std::string known;
-        for (const auto& n : keys) known += (known.empty() ? "" : ", ") + n;
-        throw InputError(where(val, file_) + ": unknown key '" + k + "' in " + what_ + " (known: " + known + ")");
-      }
-  }
-  bool has(const std::string& key) const { return v_.as_table().count(key) != 0; }
-  const toml::value& get(const std::string& key) const {
-    const auto& t = v_.as_table();
-    auto it = t.find(key);
-    if (it == t.end()) throw InputError(where(v_, file_) + ": " + what_ + " lacks the key '" + key + "'");
-    return it->second;
-  }
-  std::string text(const std::string& key) const {
-    const auto& v = get(key);
-    if (!v.is_string()) throw InputError(where(v, file_) + ": key '" + key + "' must be a string");
-    return v.as_string().str;
-  }
-  // A non-empty array of non-empty strings, with the value of each element for error messages.
-  std::vector<std::pair<std::string, const toml::value*>> texts(const std::string& key, bool allowEmptyItems) const {
-    const auto& v = get(key);
-    if (!v.is_array() || v.as_array().empty())
-      throw InputError(where(v, file_) + ": key '" + key + "' must be a non-empty array of strings");
-    std::vector<std::pair<std::string, const toml::value*>> out;
-    for (const auto& item : v.as_array()) {
-      if (!item.is_string() || (!allowEmptyItems && item.as_string().str.empty()))
-        throw InputError(where(item, file_) + ": key '" + key + "' must hold non-empty strings");
-      out.emplace_back(item.as_string().str, &item);
-    }
-    return out;
-  }
-  SeedRange seeds(const std::string& key) const {
-    const auto& v = get(key);
-    if (!v.is_string()) throw InputError(where(v, file_) + ": key '" + key + "' must be a string \"A-B\"");
-    return parseSeedRange(v.as_string().str, where(v, file_) + ": " + key);
-  }
-  const std::string& file() const { return file_; }
-
- private:
-  const toml::value& v_;
-  std::string file_;
-  std::string what_;
-};
 
 // An unknown name is reported where the plan wrote it, with the names the spec knows.
 void requireKnown(const std::string& name, const toml::value& at, const std::string& file,
@@ -78,7 +27,7 @@ void requireKnown(const std::string& name, const toml::value& at, const std::str
 
 PlanFigure readFigure(const toml::value& v, const std::string& file, const std::string& specDir) {
   if (!v.is_table()) throw InputError(where(v, file) + ": each figure must be a table [[figure]]");
-  const Table t(v, file, "[[figure]]");
+  const TomlTable t{v, file, "[[figure]]"};
   t.allowOnly({"id", "caption", "section", "scenario", "agents", "metrics", "panels"});
   PlanFigure f;
   f.id = t.text("id");
@@ -109,7 +58,13 @@ PlanFigure readFigure(const toml::value& v, const std::string& file, const std::
     f.metrics.push_back(name);
   }
   if (t.has("panels")) {
-    for (const auto& p : t.texts("panels", true)) f.panels.push_back(p.first);
+    // A panel's caption may be empty (a figure of one panel has none).
+    const auto& panels = t.get("panels");
+    if (!panels.is_array() || panels.as_array().empty()) t.fail(panels, "key 'panels' must be a non-empty array of strings");
+    for (const auto& p : panels.as_array()) {
+      if (!p.is_string()) t.fail(p, "key 'panels' must hold strings");
+      f.panels.push_back(p.as_string().str);
+    }
     if (f.panels.size() != f.metrics.size())
       throw InputError(where(t.get("panels"), file) + ": 'panels' must have one caption per metric (" +
                        std::to_string(f.metrics.size()) + ")");
@@ -146,7 +101,7 @@ SeedRange planSeeds(const Plan& plan, const std::string& arg, const std::string&
 
 Plan loadPlan(const std::string& path, const std::string& specDir) {
   const toml::value root = parseTomlFile(path, "--plan " + path + ": cannot open file");
-  const Table t(root, path, "the plan");
+  const TomlTable t{root, path, "the plan"};
   t.allowOnly({"chunk_seeds", "seeds", "test_seeds", "figure"});
   Plan plan;
   plan.file = path;
@@ -154,8 +109,8 @@ Plan loadPlan(const std::string& path, const std::string& specDir) {
   if (!chunk.is_integer() || chunk.as_integer() < 1 || static_cast<std::uint64_t>(chunk.as_integer()) > kMaxSeeds)
     throw InputError(where(chunk, path) + ": chunk_seeds must be a whole number from 1 to " + std::to_string(kMaxSeeds));
   plan.chunkSeeds = static_cast<std::uint64_t>(chunk.as_integer());
-  plan.seeds = t.seeds("seeds");
-  plan.testSeeds = t.seeds("test_seeds");
+  plan.seeds = t.seedRange("seeds");
+  plan.testSeeds = t.seedRange("test_seeds");
   const auto& figs = t.get("figure");
   if (!figs.is_array() || figs.as_array().empty())
     throw InputError(where(figs, path) + ": the plan needs at least one [[figure]]");

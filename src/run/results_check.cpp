@@ -4,9 +4,9 @@
 #include <limits>
 
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
+#include "io/files.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
 
 namespace twofacets {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/seal.hpp"
+#include "io/seal.hpp"
 #include "run/sweep.hpp"
 
 namespace twofacets {

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
-#include "core/staged_files.hpp"
+#include "io/staged_files.hpp"
 
 namespace twofacets {
 namespace fs = std::filesystem;

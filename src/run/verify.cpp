@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
+#include "io/files.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
 #include "claims/steps_table.hpp"
 #include "run/chunks.hpp"
 #include "run/results_check.hpp"

@@ -6,11 +6,11 @@
 #include <map>
 #include <set>
 
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
 #include "core/error.hpp"
-#include "core/files.hpp"
+#include "io/files.hpp"
 #include "study/toml_fields.hpp"
-#include "tex/latex.hpp"
+#include "io/latex.hpp"
 
 namespace twofacets::study {
 
@@ -82,7 +82,7 @@ claims::ClaimsFile crossClaims(const claims::ClaimsFile& paper, const CrossPlan&
   return out;
 }
 
-std::string crossTableTex(const CrossPlan& plan, const tex::CsvTable& paper, const tex::CsvTable& cross) {
+std::string crossTableTex(const CrossPlan& plan, const twofacets::CsvTable& paper, const twofacets::CsvTable& cross) {
   std::map<std::string, std::size_t> paperRow, crossRow;
   for (std::size_t i = 0; i < paper.rows.size(); ++i) paperRow[paper.text(i, "claim")] = i;
   for (std::size_t i = 0; i < cross.rows.size(); ++i) crossRow[cross.text(i, "claim")] = i;
@@ -97,7 +97,7 @@ std::string crossTableTex(const CrossPlan& plan, const tex::CsvTable& paper, con
     std::pair<std::string, std::string> slot{id.substr(0, colon), id.substr(colon + 1, eq - colon - 1)};
     if (seen.insert(slot).second) slots.push_back(slot);
   }
-  auto cell = [&](const tex::CsvTable& t, std::size_t row) {
+  auto cell = [&](const twofacets::CsvTable& t, std::size_t row) {
     return std::string(verdictMark(t.text(row, "verdict"))) + " " + tex::number(t.number(row, "effect"), 2);
   };
   // The counts the text quotes, per learner, from cross.csv.

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "claims/claim.hpp"
-#include "tex/csv_table.hpp"
+#include "io/csv_table.hpp"
 
 namespace twofacets::study {
 
@@ -26,6 +26,6 @@ claims::ClaimsFile crossClaims(const claims::ClaimsFile& paper, const CrossPlan&
 
 // The report's table: a row per (claim, replaced agent), the paper agent's verdict from
 // claims.csv and each learner's from cross.csv, with the effect and its interval.
-std::string crossTableTex(const CrossPlan& plan, const tex::CsvTable& paperVerdicts, const tex::CsvTable& cross);
+std::string crossTableTex(const CrossPlan& plan, const twofacets::CsvTable& paperVerdicts, const twofacets::CsvTable& cross);
 
 }  // namespace twofacets::study

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "claims/claim.hpp"
-#include "core/folder_lock.hpp"
+#include "io/folder_lock.hpp"
 #include "study/point.hpp"
 
 namespace twofacets::study {

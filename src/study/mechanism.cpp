@@ -1,7 +1,7 @@
 #include "study/mechanism.hpp"
 
 #include <algorithm>
-#include <charconv>
+#include <filesystem>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -9,13 +9,13 @@
 #include <memory>
 
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/folder_lock.hpp"
-#include "core/seal.hpp"
+#include "io/files.hpp"
+#include "io/folder_lock.hpp"
+#include "io/seal.hpp"
 #include "maze/optimal.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 #include "run/identity.hpp"
-#include "study/csv.hpp"
+#include "io/csv_table.hpp"
 #include "study/manifest.hpp"
 #include "study/mechanism_probe.hpp"
 
@@ -30,8 +30,6 @@ constexpr const char* kPointHeader =
 constexpr const char* kProbeVersion =
     "spec/algorithms.md Y3 v3: choices drawn at T <= floor; greedy = a maximum of Q; spread and gap; first seeds probed";
 
-// An undefined mean (nothing to average) is written as nan.
-std::string num(double v) { return std::isfinite(v) ? formatDouble(v) : std::string("nan"); }
 double ratio(double a, double b) { return b > 0 ? a / b : std::nan(""); }
 
 // The steps from every seed's records, the probe's numbers from the probed seeds.
@@ -84,43 +82,24 @@ PairMechanism aggregate(const Scenario& scenario, const PlanPair& pair, const Ag
 
 std::string pointRow(const PairMechanism& m) {
   return m.scenario + "," + m.agent + "," + m.agentFloor + "," + m.window + "," + std::to_string(m.first) + "," +
-         std::to_string(m.last) + "," + std::to_string(m.probeSeeds) + "," + std::to_string(m.shortest) + "," + num(m.stepsMean) + "," +
-         num(m.stepsOverShortest) + "," + num(m.floorShare) + "," + num(m.greedyShare) + "," + num(m.pGreedy) + "," +
-         num(m.spread) + "," + num(m.spreadOverFloor) + "," + num(m.gap) + "," + num(m.gapOverFloor);
-}
-
-double field(const std::string& text, const std::string& where) {
-  if (text.empty()) return std::nan("");
-  double v = 0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (r.ec != std::errc() || r.ptr != text.data() + text.size()) throw InputError(where + ": '" + text + "' is not a number");
-  return v;
-}
-
-int wholeField(const std::string& text, const std::string& where) {
-  int v = 0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (r.ec != std::errc() || r.ptr != text.data() + text.size()) throw InputError(where + ": '" + text + "' is not a whole number");
-  return v;
+         std::to_string(m.last) + "," + std::to_string(m.probeSeeds) + "," + std::to_string(m.shortest) + "," + formatFinite(m.stepsMean) + "," +
+         formatFinite(m.stepsOverShortest) + "," + formatFinite(m.floorShare) + "," + formatFinite(m.greedyShare) + "," + formatFinite(m.pGreedy) + "," +
+         formatFinite(m.spread) + "," + formatFinite(m.spreadOverFloor) + "," + formatFinite(m.gap) + "," + formatFinite(m.gapOverFloor);
 }
 
 // FOLDER/mechanism.csv, sealed (O5); its seal checked as it is read back.
 std::vector<PairMechanism> readPointTable(const std::string& path) {
-  const auto text = readFileIfPresent(path);
-  if (!text) throw InputError(path + ": cannot read the point's mechanism table");
-  const auto records = parseCsv(std::string(unsealCsv(*text, path).body), path);
-  if (records.empty() || joinCsvHeader(records.front()) != kPointHeader)
-    throw InputError(path + ":1: not a mechanism table (expected the header " + std::string(kPointHeader) + ")");
+  if (!std::filesystem::exists(path)) throw InputError(path + ": cannot read the point's mechanism table");
+  const CsvTable t = readCsvTable(path);
+  t.expectHeader(kPointHeader, "a mechanism table");
   std::vector<PairMechanism> out;
-  for (std::size_t i = 1; i < records.size(); ++i) {
-    const auto& r = records[i];
-    const std::string where = path + ":" + std::to_string(i + 1);
-    if (r.size() != 17) throw InputError(where + ": " + std::to_string(r.size()) + " fields, expected 17");
-    PairMechanism m{r[0], r[1], r[2], r[3], wholeField(r[4], where), wholeField(r[5], where), wholeField(r[6], where),
-                    wholeField(r[7], where), field(r[8], where), field(r[9], where), field(r[10], where),
-                    field(r[11], where), field(r[12], where), field(r[13], where), field(r[14], where),
-                    field(r[15], where), field(r[16], where)};
-    out.push_back(std::move(m));
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    auto whole = [&](const char* name) { return static_cast<int>(t.whole(r, name)); };
+    auto num = [&](const char* name) { return t.number(r, name); };
+    out.push_back({t.text(r, "scenario"), t.text(r, "agent"), t.text(r, "agent_floor"), t.text(r, "window"), whole("first"),
+                   whole("last"), whole("probe_seeds"), whole("shortest"), num("steps_mean"), num("steps_over_shortest"),
+                   num("floor_share"), num("greedy_share"), num("p_greedy"), num("spread"), num("spread_over_floor"),
+                   num("gap"), num("gap_over_floor")});
   }
   return out;
 }

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <set>
 
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
 #include "core/error.hpp"
-#include "core/files.hpp"
+#include "io/files.hpp"
 #include "run/sweep.hpp"
 #include "study/toml_fields.hpp"
 

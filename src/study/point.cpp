@@ -1,8 +1,8 @@
 #include "study/point.hpp"
 
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
-#include "core/staged_files.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
+#include "io/staged_files.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -21,10 +21,10 @@
 #include "core/error.hpp"
 #include "run/identity.hpp"
 #include "run/output.hpp"
-#include "study/csv.hpp"
+#include "io/csv_table.hpp"
 #include "study/manifest.hpp"
 #include "study/shard.hpp"
-#include "twofacets/version_info.hpp"
+#include "io/manifest.hpp"
 
 namespace twofacets::study {
 namespace {
@@ -131,10 +131,7 @@ void createFolder(const std::string& folder) {
 
 // A point's manifest starts like the study's, in a shard too.
 ordered_json pointManifestHead(const StudyContext& ctx) {
-  ordered_json m;
-  m["tool"] = "twofacets";
-  m["version"] = build::kVersion;
-  m["git_commit"] = build::kGitCommit;
+  ordered_json m = twofacets::manifestHead("twofacets");
   m["command"] = ctx.argv;
   m["threads"] = ctx.threads;
   return m;
@@ -353,28 +350,13 @@ PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const 
 }
 
 std::vector<ClaimRow> readClaimRows(const std::string& path) {
-  const std::string file = readText(path);
-  if (file.empty()) throw InputError(path + ": cannot read the claims table");
-  const auto records = parseCsv(std::string(unsealCsv(file, path).body), path);
-  if (records.empty() || joinCsvHeader(records.front()) != claims::kClaimsHeader)
-    throw InputError(path + ":1: not a claims table (expected the header " + std::string(claims::kClaimsHeader) + ")");
-  // By name: the header is claims::kClaimsHeader, whatever columns it holds.
-  const auto& header = records.front();
-  auto col = [&](const char* name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw InputError(path + ":1: no column " + name);
-    return static_cast<std::size_t>(it - header.begin());
-  };
-  const std::size_t claim = col("claim"), verdict = col("verdict"), effect = col("effect"), low = col("ci_low"),
-                    high = col("ci_high"), adjusted = col("p_adjusted"), power = col("power");
+  if (!fs::exists(path)) throw InputError(path + ": cannot read the claims table");
+  const CsvTable t = readCsvTable(path);
+  t.expectHeader(claims::kClaimsHeader, "a claims table");
   std::vector<ClaimRow> rows;
-  for (std::size_t i = 1; i < records.size(); ++i) {
-    const auto& r = records[i];
-    if (r.size() != header.size())
-      throw InputError(path + ": record " + std::to_string(i + 1) + " has " + std::to_string(r.size()) + " fields, expected " +
-                       std::to_string(header.size()));
-    rows.push_back({r[claim], r[verdict], r[effect], r[low], r[high], r[adjusted], r[power]});
-  }
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    rows.push_back({t.text(r, "claim"), t.text(r, "verdict"), t.text(r, "effect"), t.text(r, "ci_low"),
+                    t.text(r, "ci_high"), t.text(r, "p_adjusted"), t.text(r, "power")});
   return rows;
 }
 

@@ -6,10 +6,10 @@
 #include "config/spec.hpp"
 #include "core/error.hpp"
 #include "maze/optimal.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 #include "run/output.hpp"
 #include "stats/clopper_pearson.hpp"
-#include "core/folder_lock.hpp"
+#include "io/folder_lock.hpp"
 #include "study/manifest.hpp"
 
 namespace twofacets::study {

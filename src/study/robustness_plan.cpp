@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <set>
 
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
 #include "core/error.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 #include "run/output.hpp"
 #include "study/statement_quotes.hpp"
 #include "study/toml_fields.hpp"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -14,16 +15,16 @@
 #include "claims/per_seed.hpp"
 #include "claims/report.hpp"
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/folder_lock.hpp"
-#include "core/seal.hpp"
+#include "io/files.hpp"
+#include "io/folder_lock.hpp"
+#include "io/seal.hpp"
 #include "maze/generate.hpp"
 #include "maze/optimal.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 #include "run/output.hpp"
 #include "stats/clopper_pearson.hpp"
 #include "stats/descriptive.hpp"
-#include "study/csv.hpp"
+#include "io/csv_table.hpp"
 #include "study/manifest.hpp"
 #include "study/robustness.hpp"
 
@@ -42,45 +43,29 @@ std::string runsCsv(const std::vector<ScaleRun>& runs) {
   return out;
 }
 
-double numberField(const std::string& text, const std::string& where) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size()) throw InputError(where + ": not a number: '" + text + "'");
-  return v;
-}
-
 // Reads a point's runs.csv back (sealed by the point with `inputs`).
 std::vector<ScaleRun> readRuns(const std::string& path, const std::string& inputs) {
-  const auto text = readFileIfPresent(path);
-  if (!text) throw InputError(path + ": cannot read the scale runs");
-  const auto records = parseCsv(std::string(unsealCsv(*text, path, inputs, "this point's inputs").body), path);
-  if (records.empty() || joinCsvHeader(records.front()) != kScaleRunsHeader)
-    throw InputError(path + ":1: not a scale runs table (expected the header " + std::string(kScaleRunsHeader) + ")");
+  if (!std::filesystem::exists(path)) throw InputError(path + ": cannot read the scale runs");
+  const CsvTable t = readCsvTable(path, inputs, "this point's inputs");
+  t.expectHeader(kScaleRunsHeader, "a scale runs table");
   std::vector<ScaleRun> out;
-  for (std::size_t i = 1; i < records.size(); ++i) {
-    const auto& f = records[i];
-    const std::string where = path + ":" + std::to_string(i + 1);
-    if (f.size() != 12) throw InputError(where + ": expected 12 fields");
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
     ScaleRun r;
-    r.side = static_cast<int>(numberField(f[0], where));
-    r.triple = static_cast<std::uint64_t>(numberField(f[1], where));
-    r.scenario = f[2];
-    r.agent = f[3];
-    r.seed = static_cast<std::uint64_t>(numberField(f[4], where));
-    r.shortestBefore = static_cast<int>(numberField(f[5], where));
-    r.shortestAfter = static_cast<int>(numberField(f[6], where));
-    if (f[7] == "readapt_epochs") r.measure = ScaleMeasure::readaptEpochs;
-    else if (f[7] == "shortcut_epochs") r.measure = ScaleMeasure::shortcutEpochs;
-    else throw InputError(where + ": unknown measure '" + f[7] + "'");
-    r.epochsAfterChange = numberField(f[8], where);
-    r.found = f[9] == "1";
-    r.finalStepsRatio = numberField(f[10], where);
-    r.finalErrorPerStep = numberField(f[11], where);
+    r.side = static_cast<int>(t.whole(i, "side"));
+    r.triple = static_cast<std::uint64_t>(t.whole(i, "triple"));
+    r.scenario = t.text(i, "scenario");
+    r.agent = t.text(i, "agent");
+    r.seed = static_cast<std::uint64_t>(t.whole(i, "seed"));
+    r.shortestBefore = static_cast<int>(t.whole(i, "shortest_before"));
+    r.shortestAfter = static_cast<int>(t.whole(i, "shortest_after"));
+    const std::string& measure = t.text(i, "measure");
+    if (measure == "readapt_epochs") r.measure = ScaleMeasure::readaptEpochs;
+    else if (measure == "shortcut_epochs") r.measure = ScaleMeasure::shortcutEpochs;
+    else throw InputError(t.where(i) + ": unknown measure '" + measure + "'");
+    r.epochsAfterChange = t.number(i, "epochs_after_change");
+    r.found = t.text(i, "found") == "1";
+    r.finalStepsRatio = t.number(i, "final_steps_ratio");
+    r.finalErrorPerStep = t.number(i, "final_error_per_step");
     out.push_back(std::move(r));
   }
   return out;

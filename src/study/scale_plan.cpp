@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
 #include "core/error.hpp"
 #include "maze/generate.hpp"
 #include "run/output.hpp"

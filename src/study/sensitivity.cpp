@@ -5,9 +5,9 @@
 #include <stdexcept>
 
 #include "run/output.hpp"
-#include "study/csv.hpp"
+#include "io/csv.hpp"
 #include "core/error.hpp"
-#include "core/folder_lock.hpp"
+#include "io/folder_lock.hpp"
 #include "study/manifest.hpp"
 
 namespace twofacets::study {

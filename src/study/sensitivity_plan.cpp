@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <set>
 
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
 #include "core/error.hpp"
 #include "run/output.hpp"
 #include "run/sweep.hpp"
-#include "study/register.hpp"
+#include "io/register.hpp"
 #include "study/toml_fields.hpp"
 
 namespace twofacets::study {

@@ -11,7 +11,7 @@
 #include <optional>
 #include <string>
 
-#include "core/folder_lock.hpp"
+#include "io/folder_lock.hpp"
 #include "run/chunks.hpp"
 
 namespace twofacets::study {

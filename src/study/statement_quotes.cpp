@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 
 namespace twofacets::study {
 namespace {

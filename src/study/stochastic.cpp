@@ -1,18 +1,19 @@
 #include "study/stochastic.hpp"
 
 #include <algorithm>
-#include <charconv>
+#include <filesystem>
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <map>
 
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/seal.hpp"
-#include "run/format.hpp"
+#include "io/files.hpp"
+#include "io/seal.hpp"
+#include "io/number.hpp"
 #include "run/identity.hpp"
 #include "stats/descriptive.hpp"
-#include "study/csv.hpp"
+#include "io/csv.hpp"
+#include "io/csv_table.hpp"
 #include "study/manifest.hpp"
 #include "study/mechanism_plan.hpp"
 
@@ -20,8 +21,6 @@ namespace twofacets::study {
 namespace {
 
 constexpr const char* kVersion = "spec/algorithms.md Y5 v1: quiet-epoch alarms against the twin; 95% t bands";
-
-std::string num(double v) { return std::isfinite(v) ? formatDouble(v) : std::string("nan"); }
 
 // Mean and a 95% t interval over seeds (the interval is the mean itself below two values).
 struct Band {
@@ -48,49 +47,34 @@ std::string curveRows(const std::string& point, const std::string& slip, const s
       error[i] = results[i].epochs.at(e).estimationError;
     }
     const Band s = tBand(steps), r = tBand(error);
-    out += point + "," + slip + "," + scenario + "," + agent + "," + std::to_string(e + 1) + "," + num(s.mean) + "," +
-           num(s.low) + "," + num(s.high) + "," + num(r.mean) + "," + num(r.low) + "," + num(r.high) + "\n";
+    out += point + "," + slip + "," + scenario + "," + agent + "," + std::to_string(e + 1) + "," + formatFinite(s.mean) + "," +
+           formatFinite(s.low) + "," + formatFinite(s.high) + "," + formatFinite(r.mean) + "," + formatFinite(r.low) + "," + formatFinite(r.high) + "\n";
   }
   return out;
 }
 
 std::string alarmCsvRow(const AlarmRow& a) {
   return a.point + "," + a.slip + "," + a.scenario + "," + a.agent + "," + a.twin + "," + std::to_string(a.seeds) + "," +
-         num(a.alarmShare) + "," + num(a.alarmLow) + "," + num(a.alarmHigh) + "," + num(a.detectionsPerEpoch) + "," +
-         num(a.stepsAgent) + "," + num(a.stepsTwin) + "," + num(a.cost) + "," + num(a.costLow) + "," + num(a.costHigh);
+         formatFinite(a.alarmShare) + "," + formatFinite(a.alarmLow) + "," + formatFinite(a.alarmHigh) + "," + formatFinite(a.detectionsPerEpoch) + "," +
+         formatFinite(a.stepsAgent) + "," + formatFinite(a.stepsTwin) + "," + formatFinite(a.cost) + "," + formatFinite(a.costLow) + "," + formatFinite(a.costHigh);
 }
 
-double field(const std::string& text, const std::string& where) {
-  if (text == "nan") return std::nan("");
-  double v = 0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
-    throw InputError(where + ": '" + text + "' is not a number");
-  return v;
-}
-
-// The body rows of a sealed table of this study, its header checked.
-std::vector<std::vector<std::string>> readTable(const std::string& path, const char* header) {
-  const auto text = readFileIfPresent(path);
-  if (!text) throw InputError(path + ": cannot read the stochastic study's table");
-  auto records = parseCsv(std::string(unsealCsv(*text, path).body), path);
-  if (records.empty() || joinCsvHeader(records.front()) != header)
-    throw InputError(path + ":1: not this table (expected the header " + std::string(header) + ")");
-  records.erase(records.begin());
-  return records;
+// A sealed table of this study, its header checked.
+CsvTable readTable(const std::string& path, const char* header) {
+  if (!std::filesystem::exists(path)) throw InputError(path + ": cannot read the stochastic study's table");
+  const CsvTable t = readCsvTable(path);
+  t.expectHeader(header, "this table");
+  return t;
 }
 
 std::vector<AlarmRow> readAlarms(const std::string& path) {
+  const CsvTable t = readTable(path, kAlarmHeader);
   std::vector<AlarmRow> out;
-  std::size_t line = 1;
-  for (const auto& r : readTable(path, kAlarmHeader)) {
-    const std::string where = path + ":" + std::to_string(++line);
-    if (r.size() != 15) throw InputError(where + ": " + std::to_string(r.size()) + " fields, expected 15");
-    AlarmRow a{r[0], r[1], r[2], r[3], r[4], static_cast<int>(field(r[5], where)), field(r[6], where), field(r[7], where),
-               field(r[8], where), field(r[9], where), field(r[10], where), field(r[11], where), field(r[12], where),
-               field(r[13], where), field(r[14], where)};
-    out.push_back(std::move(a));
-  }
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    out.push_back({t.text(r, "point"), t.text(r, "slip"), t.text(r, "scenario"), t.text(r, "agent"), t.text(r, "twin"),
+                   static_cast<int>(t.whole(r, "seeds")), t.number(r, "alarm_share"), t.number(r, "alarm_low"),
+                   t.number(r, "alarm_high"), t.number(r, "detections_per_epoch"), t.number(r, "steps_agent"),
+                   t.number(r, "steps_twin"), t.number(r, "cost"), t.number(r, "cost_low"), t.number(r, "cost_high")});
   return out;
 }
 
@@ -153,11 +137,7 @@ SlipPoint runSlipPoint(const StudyContext& ctx, const StochasticPlan& plan, cons
   if (here) {
     curves += pointCurves;
   } else {
-    for (const auto& r : readTable(folder + "/curves.csv", kSlipCurvesHeader)) {
-      std::string line;
-      for (const auto& f : r) line += (line.empty() ? "" : ",") + f;
-      curves += line + "\n";
-    }
+    for (const auto& r : readTable(folder + "/curves.csv", kSlipCurvesHeader).rows) curves += csvLine(r);
   }
   return sp;
 }

@@ -4,9 +4,9 @@
 #include <set>
 
 #include "config/spec.hpp"
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
 #include "core/error.hpp"
-#include "core/files.hpp"
+#include "io/files.hpp"
 
 namespace twofacets::study {
 

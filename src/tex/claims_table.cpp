@@ -5,7 +5,7 @@
 #include <map>
 
 #include "core/error.hpp"
-#include "tex/latex.hpp"
+#include "io/latex.hpp"
 
 namespace twofacets::tex {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "claims/claim.hpp"
-#include "tex/csv_table.hpp"
+#include "io/csv_table.hpp"
 
 namespace twofacets::tex {
 

@@ -5,11 +5,11 @@
 #include <map>
 #include <set>
 
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
 #include "core/error.hpp"
-#include "study/toml_fields.hpp"
+#include "io/toml_table.hpp"
 #include "tex/claims_table.hpp"
-#include "tex/latex.hpp"
+#include "io/latex.hpp"
 
 namespace twofacets::tex {
 namespace {
@@ -40,12 +40,12 @@ std::string mark(const std::map<std::string, std::string>& verdicts, const std::
 
 std::vector<Facet> readFacets(const std::string& path) {
   const toml::value root = parseTomlFile(path, path + ": cannot open facets file");
-  const study::TomlTable t{root, path, "the facets file"};
+  const TomlTable t{root, path, "the facets file"};
   t.allowOnly({"facet"});
   std::vector<Facet> out;
   std::set<std::string> ids, seen;
   for (const auto* v : t.tables("facet")) {
-    const study::TomlTable f{*v, path, "[[facet]]"};
+    const TomlTable f{*v, path, "[[facet]]"};
     f.allowOnly({"id", "title", "thesis", "claims"});
     Facet x{f.text("id"), f.text("title"), f.text("thesis"), {}};
     if (!alphanumeric(x.id)) f.fail(f.get("id"), "facet id '" + x.id + "' must be letters and digits");

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tex/csv_table.hpp"
+#include "io/csv_table.hpp"
 
 namespace twofacets::tex {
 

@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 
+#include "io/staged_files.hpp"
 #include "run/plan.hpp"
 
 namespace twofacets::tex {
@@ -16,8 +17,7 @@ namespace twofacets::tex {
 // Panel names: "fig3" for a one-panel figure, "fig5-a", "fig5-b" for the panels of one with two.
 std::string panelName(const PlanFigure& figure, std::size_t panel);
 
-// Files to write, by path relative to the output folder.
-using Files = std::map<std::string, std::string>;
+using twofacets::Files;  // the files to write, by path relative to the output folder
 
 // `legends` maps agent presets to the paper's legend labels (LaTeX, report/legends.toml); a
 // preset of the plan without a label is an InputError naming legendsFile.

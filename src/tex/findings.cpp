@@ -5,10 +5,11 @@
 #include <algorithm>
 #include <map>
 
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
+#include "io/toml_table.hpp"
 #include "core/error.hpp"
-#include "tex/csv_table.hpp"
-#include "tex/latex.hpp"
+#include "io/csv_table.hpp"
+#include "io/latex.hpp"
 
 namespace twofacets::tex {
 
@@ -21,52 +22,36 @@ struct Finding {
   int digits = 3;
 };
 
-std::string stringField(const toml::value& t, const std::string& key, const std::string& file) {
-  if (!t.as_table().count(key) || !t.at(key).is_string())
-    throw InputError(tomlWhere(t, file) + ": finding needs a string '" + key + "'");
-  return t.at(key).as_string().str;
-}
-
 std::vector<Finding> readFindings(const std::string& file) {
   const toml::value root = parseTomlFile(file, file + ": cannot open findings file");
+  const TomlTable top{root, file, "the findings file"};
+  top.allowOnly({"finding"});
+  const auto tables = top.tables("finding");
+  if (tables.empty()) throw InputError(file + ": no [[finding]] entries");
   std::vector<Finding> out;
-  for (const auto& [key, value] : root.as_table())
-    if (key != "finding") throw InputError(tomlWhere(value, file) + ": unknown key '" + key + "'");
-  if (!root.as_table().count("finding") || !root.at("finding").is_array())
-    throw InputError(file + ": no [[finding]] entries");
-  for (const auto& t : root.at("finding").as_array()) {
+  for (const toml::value* v : tables) {
+    const TomlTable t{*v, file, "[[finding]]"};
+    t.allowOnly({"key", "scenario", "agent", "column", "epochs", "scale", "digits", "what"});
     Finding f;
-    f.where = tomlWhere(t, file);
-    for (const auto& [key, value] : t.as_table()) {
-      static const char* known[] = {"key", "scenario", "agent", "column", "epochs", "scale", "digits", "what"};
-      if (std::none_of(std::begin(known), std::end(known), [&name = key](const char* k) { return name == k; }))
-        throw InputError(tomlWhere(value, file) + ": unknown key '" + key + "'");
-    }
-    f.key = stringField(t, "key", file);
-    f.scenario = stringField(t, "scenario", file);
-    f.agent = stringField(t, "agent", file);
-    f.column = stringField(t, "column", file);
-    stringField(t, "what", file);  // required: says what the number means
-    const auto& w = t.as_table().count("epochs") ? t.at("epochs") : t;
+    f.where = t.where();
+    f.key = t.text("key");
+    f.scenario = t.text("scenario");
+    f.agent = t.text("agent");
+    f.column = t.text("column");
+    (void)t.text("what");  // required: says what the number means
+    const auto& w = t.get("epochs");
     if (!w.is_array() || w.as_array().size() != 2 || !w.as_array()[0].is_integer() || !w.as_array()[1].is_integer())
-      throw InputError(tomlWhere(w, file) + ": 'epochs' must be [first, last]");
+      t.fail(w, "'epochs' must be [first, last]");
     // Checked before the cast to int, which would wrap 4294967297 round to 1.
     const long long first = w.as_array()[0].as_integer(), last = w.as_array()[1].as_integer();
-    if (first < 1 || last < first || last > 1'000'000)
-      throw InputError(tomlWhere(w, file) + ": 'epochs' must be 1 <= first <= last <= 1000000");
+    if (first < 1 || last < first || last > 1'000'000) t.fail(w, "'epochs' must be 1 <= first <= last <= 1000000");
     f.first = static_cast<int>(first);
     f.last = static_cast<int>(last);
-    if (t.as_table().count("scale")) {
-      const auto& s = t.at("scale");
-      f.scale = s.is_integer() ? static_cast<double>(s.as_integer()) : s.is_floating() ? s.as_floating() : 0.0;
-      if (!(f.scale > 0)) throw InputError(tomlWhere(s, file) + ": 'scale' must be a positive number");
+    if (t.has("scale")) {
+      f.scale = t.number("scale");
+      if (!(f.scale > 0)) t.fail(t.get("scale"), "'scale' must be a positive number");
     }
-    if (t.as_table().count("digits")) {
-      const auto& d = t.at("digits");
-      if (!d.is_integer() || d.as_integer() < 1 || d.as_integer() > 10)
-        throw InputError(tomlWhere(d, file) + ": 'digits' must be a whole number 1-10");
-      f.digits = static_cast<int>(d.as_integer());
-    }
+    if (t.has("digits")) f.digits = static_cast<int>(t.integer("digits", 1, 10));
     out.push_back(f);
   }
   return out;

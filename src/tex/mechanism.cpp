@@ -8,7 +8,8 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "tex/latex.hpp"
+#include "io/gnuplot.hpp"
+#include "io/latex.hpp"
 
 namespace twofacets::tex {
 namespace {
@@ -199,7 +200,7 @@ MechanismTex mechanismTex(const CsvTable& grid, const CsvTable& pairs) {
   std::string gp = "# Written by `twofacets tex mechanism`: the heat maps' panels and axes.\n";
   gp += "npanels = " + std::to_string(panels.size()) + "\nnfloors = " + std::to_string(floors.size()) +
         "\nngammas = " + std::to_string(gammas.size()) + "\narray ptitle[" + std::to_string(panels.size()) + "]\n";
-  for (std::size_t k = 0; k < panels.size(); ++k) gp += "ptitle[" + std::to_string(k + 1) + "] = '" + escape(panels[k].title) + "'\n";
+  for (std::size_t k = 0; k < panels.size(); ++k) gp += "ptitle[" + std::to_string(k + 1) + "] = " + gnuplotString(escape(panels[k].title)) + "\n";
   gp += "set xtics (";
   for (std::size_t i = 0; i < floors.size(); ++i) gp += (i ? ", " : "") + std::string("'") + floors[i] + "' " + std::to_string(i);
   gp += ")\nset ytics (";

@@ -3,7 +3,7 @@
 // paragraph whose every number comes from the study's tables, and the heat maps' data.
 #include <string>
 
-#include "tex/csv_table.hpp"
+#include "io/csv_table.hpp"
 
 namespace twofacets::tex {
 

@@ -1,6 +1,6 @@
 #include "tex/provenance.hpp"
 
-#include "core/json_seal.hpp"
+#include "io/json_seal.hpp"
 #include "run/results_check.hpp"
 
 #include <filesystem>
@@ -10,8 +10,8 @@
 
 #include "core/error.hpp"
 #include "run/output.hpp"
-#include "tex/csv_table.hpp"
-#include "tex/latex.hpp"
+#include "io/csv_table.hpp"
+#include "io/latex.hpp"
 
 namespace twofacets::tex {
 

@@ -4,7 +4,7 @@
 // the study's tables.
 #include <string>
 
-#include "tex/csv_table.hpp"
+#include "io/csv_table.hpp"
 
 namespace twofacets::tex {
 

@@ -1,7 +1,7 @@
 #include "tex/studies.hpp"
 
 #include "core/error.hpp"
-#include "tex/latex.hpp"
+#include "io/latex.hpp"
 
 namespace twofacets::tex {
 

@@ -4,7 +4,7 @@
 // map, and the shares of generated maze triples in which each claim is reproduced.
 #include <string>
 
-#include "tex/csv_table.hpp"
+#include "io/csv_table.hpp"
 
 namespace twofacets::tex {
 

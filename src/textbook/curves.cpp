@@ -5,11 +5,11 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/seal.hpp"
-#include "run/format.hpp"
+#include "io/files.hpp"
+#include "io/seal.hpp"
+#include "io/number.hpp"
 #include "stats/descriptive.hpp"
-#include "tex/csv_table.hpp"
+#include "io/csv_table.hpp"
 
 namespace twofacets::textbook {
 
@@ -63,7 +63,7 @@ std::vector<TextbookCurve> readTextbookCurves(const std::string& path, const std
                                               const std::string& scenario) {
   const std::string text = readFileText(path);
   const auto unsealed = unsealCsv(text, path, inputs, "the plan's and the steps files' (textbook-curves)");
-  const tex::CsvTable table = tex::csvTableOf(std::string(unsealed.body), path);
+  const twofacets::CsvTable table = twofacets::csvTableOf(std::string(unsealed.body), path);
   if (table.header != std::vector<std::string>{"scenario", "agent", "first_seed", "last_seed", "step", "mean", "low", "high"})
     throw InputError(path + ":1: header is not '" + std::string(kTextbookCurvesHeader) + "'");
   const long long budget = plan.scenario(scenario).budget;

@@ -4,15 +4,14 @@
 #include <set>
 
 #include "config/spec.hpp"
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "study/toml_fields.hpp"
+#include "io/files.hpp"
+#include "io/toml_table.hpp"
 
 namespace twofacets::textbook {
 namespace {
 
-using study::TomlTable;
 
 bool isPictureName(const std::string& s) {
   if (s.empty() || s.size() > 40) return false;

@@ -11,12 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "io/staged_files.hpp"
 #include "textbook/curves.hpp"
 #include "textbook/plan.hpp"
 
 namespace twofacets::textbook {
 
-using Files = std::map<std::string, std::string>;
+using twofacets::Files;
 
 // The picture of panel `panel` of `figure`: "textbook-<name>-a", "-b", ...
 std::string pictureName(const TextbookFigure& figure, std::size_t panel);

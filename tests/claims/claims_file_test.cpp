@@ -62,13 +62,13 @@ TEST(ClaimsFile, PaperEffectIsOptionalAndSigned) {
 TEST(ClaimsFile, UnknownKeyNamesItsLine) {
   const auto path = writeTemp("unknown.toml", kFamily + compareClaim("colour = \"red\"\n"));
   const auto msg = inputErrorOf([&] { readClaimsFile(path); });
-  EXPECT_EQ(msg.rfind(path + ":17:10: claim C1: unknown key 'colour'", 0), 0u) << msg;
+  EXPECT_EQ(msg.rfind(path + ":17:10: unknown key 'colour' in claim C1 (known: ", 0), 0u) << msg;
 }
 
 TEST(ClaimsFile, UnknownFamilyKeyAndTopLevelKey) {
   const auto a = writeTemp("family.toml", "[family]\nalpha = 0.05\nbootstrap = 1000\nconfidence = 0.95\nseed = 3\n" +
                                               compareClaim());
-  EXPECT_NE(inputErrorOf([&] { readClaimsFile(a); }).find(":5:8: [family]: unknown key 'seed'"), std::string::npos);
+  EXPECT_NE(inputErrorOf([&] { readClaimsFile(a); }).find(":5:8: unknown key 'seed' in [family] (known: alpha, bootstrap, confidence)"), std::string::npos);
   const auto b = writeTemp("top.toml", kFamily + "x = 1\n" + compareClaim());
   EXPECT_NE(inputErrorOf([&] { readClaimsFile(b); }).find("unknown key 'x'"), std::string::npos);
 }
@@ -93,7 +93,7 @@ TEST(ClaimsFile, BadValuesNameTheirLocation) {
       {"", "summary = \"mean\"", "summary = \"total\"", "summary 'total' needs metric 'goals'"},
       {"family = \"book\"\n", "", "", "key 'family' must be one of paper, textbook"},
       {"", "metric = \"steps\"", "metric = 3", "key 'metric' must be a string"},
-      {"", "statement = \"a beats b\"\n", "", ":6:1: claim C1: missing key 'statement'"},
+      {"", "statement = \"a beats b\"\n", "", ":6:1: claim C1 lacks the key 'statement'"},
   };
   int k = 0;
   for (const auto& c : cases) {
@@ -129,7 +129,7 @@ TEST(ClaimsFile, AdaptationEpochNeedsItsKeys) {
   std::string text = kFamily + compareClaim();
   text.replace(text.find("summary = \"mean\""), 16, "summary = \"adaptation_epoch\"");
   const auto path = writeTemp("adapt.toml", text);
-  EXPECT_NE(inputErrorOf([&] { readClaimsFile(path); }).find("missing key 'optimal_steps'"), std::string::npos);
+  EXPECT_NE(inputErrorOf([&] { readClaimsFile(path); }).find("lacks the key 'optimal_steps'"), std::string::npos);
   const auto ok = writeTemp("adapt-ok.toml", text + "optimal_steps = 15\ntolerance = 1.5\nrun_length = 5\n");
   EXPECT_EQ(readClaimsFile(ok).claims[0].runLength, 5);
 }

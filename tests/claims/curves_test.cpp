@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "claims_test_util.hpp"
-#include "core/seal.hpp"
+#include "io/seal.hpp"
 #include "stats/descriptive.hpp"
 
 namespace twofacets::claims {

@@ -15,9 +15,9 @@
 #include "claims/per_seed.hpp"
 #include "claims/report.hpp"
 #include "claims_test_util.hpp"
-#include "core/files.hpp"
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
+#include "io/files.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
 #include "env/environment.hpp"
 #include "maze/maze.hpp"
 #include "maze/optimal.hpp"
@@ -286,12 +286,12 @@ TEST(Families, TheReportsTablesSplitByFamily) {
   const std::string header = std::string(kClaimsHeader) + "\n";
   const std::string paperRow = "C1,\"a, b\",reproduced,1,0.001,0.01,2.5,1,4,10,0.9,1.5,1.2,2,n/a,paper\n";
   const std::string textbookRow = "T1,\"t\",inconclusive,1,0.2,0.4,0.5,-1,2,10,0.3,0.5,0.7,0.5,no,textbook\n";
-  const auto both = tex::csvTableOf(header + paperRow + textbookRow, "claims.csv");
+  const auto both = twofacets::csvTableOf(header + paperRow + textbookRow, "claims.csv");
   EXPECT_EQ(tex::familyRows(both, kPaperFamily).rows.size(), 1u);
   ASSERT_EQ(tex::familyRows(both, kTextbookFamily).rows.size(), 1u);
   EXPECT_EQ(tex::familyRows(both, kTextbookFamily).text(0, "claim"), "T1");
   // A table without the column (hand-made, or from before the families): the paper's rows.
-  const auto old = tex::csvTableOf("claim,verdict\nC1,reproduced\nC2,inconclusive\n", "old.csv");
+  const auto old = twofacets::csvTableOf("claim,verdict\nC1,reproduced\nC2,inconclusive\n", "old.csv");
   EXPECT_EQ(tex::familyRows(old, kPaperFamily).rows.size(), 2u);
   EXPECT_TRUE(tex::familyRows(old, kTextbookFamily).rows.empty());
 
@@ -303,10 +303,10 @@ TEST(Families, TheReportsTablesSplitByFamily) {
   EXPECT_NE(table.find("Textbook, section 8.3"), std::string::npos) << table;
   EXPECT_EQ(table.find("C1"), std::string::npos) << table;
   // Not evaluated at all: said in the table, not silently empty.
-  const auto paperOnly = tex::csvTableOf(header + paperRow, "paper.csv");
+  const auto paperOnly = twofacets::csvTableOf(header + paperRow, "paper.csv");
   EXPECT_NE(tex::textbookTableTex(file, paperOnly).find("were not evaluated"), std::string::npos);
   // A textbook row the claims file does not hold is refused.
-  const auto extra = tex::csvTableOf(header + textbookRow + "T9,\"u\",reproduced,1,0,0,1,1,1,10,1,1,1,1,n/a,textbook\n", "x.csv");
+  const auto extra = twofacets::csvTableOf(header + textbookRow + "T9,\"u\",reproduced,1,0,0,1,1,1,10,1,1,1,1,n/a,textbook\n", "x.csv");
   EXPECT_NE(inputErrorOf([&] { tex::textbookTableTex(file, extra); }).find("claim T9 is not in"), std::string::npos);
 }
 
@@ -315,13 +315,13 @@ TEST(Families, TheDiscussionReadsThePapersFamilyOnly) {
   const std::vector<tex::Facet> facets{{"a", "A", "thesis", {"C1"}}};
   const std::string header = "claim,verdict,family\n";
   const auto t = tex::discussionTex(facets, "facets.toml",
-                                    tex::csvTableOf(header + "C1,reproduced,paper\nT1,inconclusive,textbook\n", "c.csv"),
+                                    twofacets::csvTableOf(header + "C1,reproduced,paper\nT1,inconclusive,textbook\n", "c.csv"),
                                     std::nullopt, std::nullopt);
   EXPECT_NE(t.defs.find("{total-claims}{1}"), std::string::npos) << t.defs;
   EXPECT_EQ(t.table.find("T1"), std::string::npos) << t.table;
   // A paper row outside every facet is still refused.
   EXPECT_NE(inputErrorOf([&] {
-              tex::discussionTex(facets, "facets.toml", tex::csvTableOf(header + "C1,reproduced,paper\nC2,reproduced,paper\n", "c.csv"),
+              tex::discussionTex(facets, "facets.toml", twofacets::csvTableOf(header + "C1,reproduced,paper\nC2,reproduced,paper\n", "c.csv"),
                                  std::nullopt, std::nullopt);
             }).find("claim C2 of c.csv is in no facet"),
             std::string::npos);

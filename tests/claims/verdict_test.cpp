@@ -70,7 +70,6 @@ TEST(Verdict, OutputsDoNotDependOnThreads) {
 }
 
 TEST(Verdict, CsvQuotesTheStatement) {
-  EXPECT_EQ(csvQuote("a \"b\", c"), "\"a \"\"b\"\", c\"");
   const auto csv = claimsCsv(evaluate("claims_verdicts.toml"));
   EXPECT_EQ(csv.substr(0, csv.find('\n')), kClaimsHeader);
   EXPECT_NE(csv.find("\nR,\"slow takes more steps than fast\",reproduced,"), std::string::npos) << csv;

@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <regex>
 
-#include "config/toml_file.hpp"
-#include "core/files.hpp"
+#include "io/toml_file.hpp"
+#include "io/files.hpp"
 #include "test_util.hpp"
 
 namespace twofacets {

@@ -11,7 +11,7 @@
 #include <toml.hpp>
 
 #include "config/settings.hpp"
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
 
 namespace {
 

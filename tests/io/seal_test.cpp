@@ -1,10 +1,10 @@
 // O5 and O7 (spec/algorithms.md): a sealed file reads back only as it was written.
-#include "core/seal.hpp"
+#include "io/seal.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/files.hpp"
-#include "core/json_seal.hpp"
+#include "io/files.hpp"
+#include "io/json_seal.hpp"
 #include "test_util.hpp"
 
 namespace twofacets {

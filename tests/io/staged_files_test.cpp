@@ -1,13 +1,13 @@
 // O8 (spec/algorithms.md): several files written together, and folder locks.
-#include "core/staged_files.hpp"
+#include "io/staged_files.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/folder_lock.hpp"
+#include "io/files.hpp"
+#include "io/folder_lock.hpp"
 #include "test_util.hpp"
 
 namespace twofacets {

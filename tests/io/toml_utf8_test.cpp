@@ -1,6 +1,6 @@
 // The UTF-8 check that runs before toml11 (config/toml_utf8.hpp): RFC 3629's well-formed
 // sequences pass, everything else is refused at its line and column.
-#include "config/toml_utf8.hpp"
+#include "io/toml_utf8.hpp"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "core/files.hpp"
+#include "io/files.hpp"
 #include "maze/optimal.hpp"
 #include "test_util.hpp"
 

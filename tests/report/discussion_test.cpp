@@ -7,7 +7,7 @@
 #include <string>
 
 #include "claims/claims_file.hpp"
-#include "core/files.hpp"
+#include "io/files.hpp"
 #include "test_util.hpp"
 
 namespace twofacets::tex {

@@ -2,7 +2,7 @@
 // to a chunk file before it trusts it (src/run/chunks.hpp).
 #include "run/chunks.hpp"
 
-#include "core/seal.hpp"
+#include "io/seal.hpp"
 
 #include <gtest/gtest.h>
 

@@ -14,8 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
 #include "run/identity.hpp"
 #include "run/output.hpp"
 #include "run/sweep_job.hpp"

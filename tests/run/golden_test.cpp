@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "config/spec.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 #include "run/runner.hpp"
 #include "test_util.hpp"
 

@@ -2,8 +2,8 @@
 // format and the atomic writes.
 #include "run/output.hpp"
 
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
 #include "run/identity.hpp"
 
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "run/format.hpp"
+#include "io/number.hpp"
 #include "test_util.hpp"
 
 namespace twofacets {

@@ -89,8 +89,8 @@ TEST(Cross, NoClaimToSubstituteIsAnError) {
 TEST(Cross, TableMarksAndCountsEachVerdict) {
   study::CrossPlan plan;
   plan.learners = {"dynaq", "dynaq_plus"};
-  tex::CsvTable paper{"claims.csv", {"claim", "verdict", "effect"}, {{"C7", "inconclusive", "13"}}};
-  tex::CsvTable cross{"cross.csv",
+  twofacets::CsvTable paper{"claims.csv", {"claim", "verdict", "effect"}, {{"C7", "inconclusive", "13"}}};
+  twofacets::CsvTable cross{"cross.csv",
                       {"claim", "verdict", "effect"},
                       {{"C7:dae=dynaq", "not_reproduced", "-0.5"}, {"C7:dae=dynaq_plus", "reproduced", "-1.25"}}};
   const std::string t = study::crossTableTex(plan, paper, cross);

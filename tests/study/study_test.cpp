@@ -1,5 +1,5 @@
-// The studies' building blocks (src/study): RFC 4180 reading, in-memory tables equal to what the
-// claims code reads from epochs.csv, verdict counts, Clopper-Pearson shares, the register reader.
+// The studies' building blocks (src/study): in-memory tables equal to what the claims code reads
+// from epochs.csv, verdict counts, Clopper-Pearson shares.
 #include <gtest/gtest.h>
 
 #include <gmock/gmock.h>
@@ -9,36 +9,17 @@
 #include "claims/epochs_table.hpp"
 #include "claims/report.hpp"
 #include "config/spec.hpp"
-#include "core/files.hpp"
-#include "core/seal.hpp"
+#include "io/files.hpp"
+#include "io/seal.hpp"
 #include "run/identity.hpp"
 #include "run/run_folder.hpp"
 #include "run/output.hpp"
-#include "study/csv.hpp"
 #include "study/point.hpp"
-#include "study/register.hpp"
 #include "study/robustness.hpp"
 #include "test_util.hpp"
 
 namespace twofacets::study {
 namespace {
-
-TEST(StudyCsv, QuotedFieldsRoundTrip) {
-  const std::string text = "a,b,c\r\n1,\"x, \"\"y\"\"\nz\",\n\"\",2,3";
-  const auto r = parseCsv(text, "t.csv");
-  ASSERT_EQ(r.size(), 3u);
-  EXPECT_EQ(r[0], (std::vector<std::string>{"a", "b", "c"}));
-  EXPECT_EQ(r[1], (std::vector<std::string>{"1", "x, \"y\"\nz", ""}));
-  EXPECT_EQ(r[2], (std::vector<std::string>{"", "2", "3"}));
-  EXPECT_EQ(parseCsv(csvField("x, \"y\"\nz") + "\n", "t.csv")[0][0], "x, \"y\"\nz");
-  EXPECT_EQ(csvField("plain"), "plain");
-}
-
-TEST(StudyCsv, MalformedQuotesAreErrorsWithTheLine) {
-  EXPECT_TRUE(test::startsWith(test::inputErrorOf([] { parseCsv("a\nb\"c\n", "t.csv"); }), "t.csv:2:"));
-  EXPECT_TRUE(test::startsWith(test::inputErrorOf([] { parseCsv("\"open\n", "t.csv"); }), "t.csv:2:"));
-  EXPECT_TRUE(test::startsWith(test::inputErrorOf([] { parseCsv("\"a\"b\n", "t.csv"); }), "t.csv:1:"));
-}
 
 // The studies never write epochs.csv: the in-memory table must hold exactly what the claims
 // code would read back from the file `twofacets sweep`/`run` writes for the same results.
@@ -104,31 +85,6 @@ TEST(StudyShares, ClopperPearsonOverTriples) {
   EXPECT_NEAR(s[0].ciHigh, 0.9333, 1e-4);
   EXPECT_EQ(s[1].reproduced, 0);
   EXPECT_EQ(s[1].ciLow, 0.0);
-}
-
-TEST(StudyRegister, ReadsEveryEntryWithItsSwitches) {
-  const auto entries = readRegister(test::specDir());
-  ASSERT_GE(entries.size(), 16u);
-  EXPECT_EQ(entries[5].id, "A6");
-  EXPECT_EQ(entries[5].switches, (std::vector<std::string>{"detector.test"}));
-  EXPECT_EQ(entries[3].switches, (std::vector<std::string>{"recency.weight", "detector.alpha"}));
-  test::TempDir dir;
-  EXPECT_EQ(test::inputErrorOf([&] { readRegister(dir.path()); }),
-            dir.path() + "/ambiguities.md: cannot open the ambiguity register");
-}
-
-// Issue 17: the register is read with the spec files' bound; a folder in its place was read as
-// an empty file, a large one whole.
-TEST(StudyRegister, IsReadWithABound) {
-  test::TempDir dir;
-  const std::string path = dir.path() + "/ambiguities.md";
-  std::filesystem::create_directory(path);
-  EXPECT_EQ(test::inputErrorOf([&] { readRegister(dir.path()); }), path + ": is a folder, expected a file");
-  std::filesystem::remove(path);
-  dir.write("ambiguities.md", "## A1: x\nSwitch: `a.b`\n");
-  std::filesystem::resize_file(path, kSpecFileLimit + 1);
-  EXPECT_THAT(test::inputErrorOf([&] { readRegister(dir.path()); }),
-              ::testing::StartsWith(path + ": " + std::to_string(kSpecFileLimit + 1) + " bytes, more than the "));
 }
 
 }  // namespace

@@ -1,0 +1,22 @@
+#pragma once
+// What every manifest and JSON sidecar of the suite starts with: the tool that wrote it, its
+// version and commit. Private to the library (nlohmann::json is not part of twofacets::core's
+// interface); the documents are sealed by io/json_seal.hpp.
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "twofacets/version_info.hpp"
+
+namespace twofacets {
+
+// {"tool": TOOL, "version": ..., "git_commit": ...}: the members after them are the document's own.
+inline nlohmann::ordered_json manifestHead(std::string_view tool) {
+  nlohmann::ordered_json j;
+  j["tool"] = tool;
+  j["version"] = build::kVersion;
+  j["git_commit"] = build::kGitCommit;
+  return j;
+}
+
+}  // namespace twofacets

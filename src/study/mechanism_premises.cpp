@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "config/spec.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 
 namespace twofacets::study {
 

@@ -8,9 +8,8 @@
 
 #include "claims/claims_file.hpp"
 #include "fuzz/contract.hpp"
+#include "fuzz/plan_contexts.hpp"
 #include "fuzz/targets.hpp"
-#include "fuzz/where.hpp"
-#include "run/plan.hpp"
 #include "study/cross.hpp"
 #include "study/mechanism_plan.hpp"
 #include "textbook/plan.hpp"
@@ -18,24 +17,9 @@
 namespace twofacets::fuzz {
 namespace {
 
-bool validRange(SeedRange r) { return r.first <= r.last && r.last - r.first < kMaxSeeds; }
-
 template <class T>
 bool unique(const std::vector<T>& v) {
   return std::set<T>(v.begin(), v.end()).size() == v.size();
-}
-
-// The mechanism plan names floor agents of the figures plan: the stochastic test plan runs the
-// four the real plan names (q_tmin0.05, dae, rbe, rbdae) on S1 and S2 in four pairs, so every
-// grid point resolves four pairs, not the figures' ten (ASan's -timeout).
-const study::StudyContext& mechanismContext() {
-  static const study::StudyContext ctx = [] {
-    study::StudyContext c;
-    c.specDir = specDir();
-    c.plan = loadPlan(testDataDir() + "/plans/slip.toml", c.specDir);
-    return c;
-  }();
-  return ctx;
 }
 
 template <class V>
@@ -56,12 +40,14 @@ bool increasingIn(const V& values, double low, double high, bool highIncluded) {
 int fuzzMechanism(const std::uint8_t* data, std::size_t size) {
   const std::string path = scratchFile("mechanism.toml", asText(data, size));
   std::optional<study::MechanismPlan> p;
-  if (!accepts([&] { p = study::loadMechanismPlan(path, mechanismContext()); })) return 0;
+  // The stochastic test plan runs the four agents the real plan varies the floor of, so every
+  // grid point resolves four pairs, not the figures' ten (ASan's -timeout).
+  if (!accepts([&] { p = study::loadMechanismPlan(path, slipContext()); })) return 0;
   require(!p->floors.empty() && !p->gammas.empty() && !p->floorAgents.empty(), "a grid without floors, gammas or agents");
   require(increasingIn(p->floors, 0.0, 9.0, true), "floors outside (0, 9] or not increasing");
   require(increasingIn(p->gammas, 0.0, 1.0, false), "gammas outside (0, 1) or not increasing");
   require(unique(p->floorAgents), "a floor agent named twice");
-  const auto pairs = mechanismContext().plan.pairs();
+  const auto pairs = slipContext().plan.pairs();
   for (const auto& a : p->floorAgents)
     require(std::any_of(pairs.begin(), pairs.end(), [&](const PlanPair& q) { return q.agent == a; }),
             "a floor agent no pair runs");

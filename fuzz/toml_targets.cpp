@@ -10,6 +10,7 @@
 #include "config/settings.hpp"
 #include "fuzz/contract.hpp"
 #include "fuzz/param_checks.hpp"
+#include "fuzz/plan_contexts.hpp"
 #include "fuzz/targets.hpp"
 #include "fuzz/where.hpp"
 #include "game/game_spec.hpp"
@@ -20,36 +21,6 @@
 #include "study/stochastic_plan.hpp"
 
 namespace twofacets::fuzz {
-namespace {
-
-bool validRange(SeedRange r) {
-  return r.first <= r.last && r.last - r.first < kMaxSeeds;
-}
-
-const study::StudyContext& studyContext() {
-  static const study::StudyContext ctx = [] {
-    study::StudyContext c;
-    c.specDir = specDir();
-    // The test plan's two pairs, not the figures' ten: every reading resolves every pair, and
-    // with ten the real sensitivity.toml takes longer than the fuzzer's -timeout under ASan.
-    c.plan = loadPlan(testDataDir() + "/plans/tiny.toml", c.specDir);
-    return c;
-  }();
-  return ctx;
-}
-
-// The stochastic plan names detecting agents and their twins: a small plan that runs both.
-const study::StudyContext& slipContext() {
-  static const study::StudyContext ctx = [] {
-    study::StudyContext c;
-    c.specDir = specDir();
-    c.plan = loadPlan(testDataDir() + "/plans/slip.toml", c.specDir);
-    return c;
-  }();
-  return ctx;
-}
-
-}  // namespace
 
 // The preset and scenario targets layer the input over the base file as loadAgentSettings and
 // loadScenarioSettings do (their name-or-path lookup is no parsing), with the base read once:

@@ -18,7 +18,10 @@ std::string manifestPathOf(const std::string& epochsPath) {
 RecordedResults checkRecordedResults(const std::string& path, const Seal& seal, const ResultsKind& kind,
                                      const std::string& scenario, const std::string& agent) {
   const std::string mpath = manifestPathOf(path);
-  requireNoInterruptedCommit(std::filesystem::path(path).parent_path().string());
+  // A run commits into the pair's folder, a merge into the results folder above it (O8).
+  const std::filesystem::path pair = std::filesystem::path(path).parent_path();
+  requireNoInterruptedCommit(pair.string());
+  if (pair.has_parent_path()) requireNoInterruptedCommit(pair.parent_path().string());
   const auto mtext = readFileIfPresent(mpath);
   if (!mtext)
     throw InputError(mpath + ": missing: every " + kind.file + " needs the manifest.json that " + kind.writers +

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Half-written outputs (issue 23; spec/algorithms.md O8). `run` and `curves` killed (SIGKILL,
+# Half-written outputs (issue 23; spec/algorithms.md O8). `run`, `curves` and `merge` killed (SIGKILL,
 # by strace's fault injection) at each rename they make: the folder is never one that `verify`
 # calls intact while its reader refuses it or while it holds old and new files side by side,
 # and the same command run again finishes the write (or refuses with one line) and leaves what
@@ -9,6 +9,7 @@
 # Usage: commit_kill_test.sh TWOFACETS SPEC_DIR
 set -u
 . "$(dirname "$0")/cli_script_lib.sh"
+PLAN=$(cd "$(dirname "$0")/../data/plans" && pwd)/tiny.toml  # 2 pairs, for merge
 cd "$tmp" || exit 1
 export LC_ALL=C
 
@@ -140,5 +141,26 @@ for n in $(seq 1 20); do
   "$bin" verify kc >/dev/null 2>&1 || fail "curves killed at rename $n, run again: verify refuses"
 done
 [ "$kills" -ge 5 ] || fail "curves was killed at $kills renames; it makes at least 5"
+
+# merge (which commits every pair into the results folder at once), killed at each rename.
+"$bin" sweep --plan "$PLAN" --out swept --seeds test --threads 1 2>/dev/null || fail "sweep of the tiny plan failed"
+cp -r swept merged
+"$bin" merge --plan "$PLAN" --out merged --seeds test 2>/dev/null || fail "merge failed"
+kills=0
+for n in $(seq 1 30); do
+  rm -rf km kmc && cp -r swept km
+  killed "$n" merge --plan "$PLAN" --out km --seeds test
+  status=$?
+  [ "$status" -eq 0 ] && break
+  kills=$((kills + 1))
+  if "$bin" verify km >/dev/null 2>&1 && [ -n "$(find km -name '.twofacets-*' -prune -o -name epochs.csv -print)" ]; then
+    "$bin" curves --results km --out kmc --replicates 10 --threads 1 >/dev/null 2>&1 ||
+      fail "merge killed at rename $n: verify calls the folder intact, curves refuses it"
+  fi
+  "$bin" merge --plan "$PLAN" --out km --seeds test >/dev/null 2>&1 || fail "merge killed at rename $n, run again failed"
+  "$bin" verify km >/dev/null 2>&1 || fail "merge killed at rename $n, run again: verify refuses"
+  same_files km merged || fail "merge killed at rename $n, run again: not what one merge writes"
+done
+[ "$kills" -ge 9 ] || fail "merge was killed at $kills renames; it makes at least 9 (4 files, the list, 4 moves)"
 
 finish

@@ -16,6 +16,7 @@ include(cmake/version.cmake)
 
 add_subdirectory(src)
 include(cmake/sanitizers.cmake)  # after src: it adds to twofacets_core's link interface
+include(cmake/install.cmake)     # after both: the exported package (find_package(twofacets))
 if(TWOFACETS_IS_TOP)
   add_subdirectory(bench)
 endif()

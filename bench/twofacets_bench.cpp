@@ -15,7 +15,9 @@
 //                               RBE step is a pass over every pair (issue 15 item 4);
 //   textbook/blocking/<agent>   runSeed of a textbook learner on the blocking maze (3,000 time
 //                               steps a seed; dynaq_n50 is dynaq with 50 planning steps), for
-//                               bench/textbook-speed.sh's ratios (issue 14 item 5).
+//                               bench/textbook-speed.sh's ratios (issue 14 item 5);
+//   agent/...                   the agent protocol against the same policy in process
+//                               (bench/agent_bench.cpp, issue 24).
 // Rates of the single-thread benchmarks are per CPU second, so that a machine shared with
 // other work still gives comparable numbers; compare ratios within one run (docs/performance.md).
 //   build/twofacets_bench --benchmark_filter='preset|naive|env'
@@ -36,6 +38,7 @@
 #include <filesystem>
 #include <unistd.h>
 
+#include "agent_bench.hpp"
 #include "config/spec.hpp"
 #include "maze/generate.hpp"
 #include "naive_loop.hpp"
@@ -321,6 +324,7 @@ void registerAll() {
         ->UseRealTime()
         ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("figure4/S1/dae+rbe", figure4)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+  registerAgentBenchmarks();  // issue 24: the agent protocol
 }
 
 }  // namespace

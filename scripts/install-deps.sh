@@ -14,10 +14,11 @@ list=0
 if [ "${1:-}" = "--list" ]; then list=1; shift; fi
 profile=${1:-build}
 # libarmadillo-dev: the statistics tests' independent oracle (tests/stats/armadillo_oracle_test.cpp).
+# python3: the example agents of examples/agents, which the agent protocol's tests run (tests/agent).
 pkgs=(build-essential cmake pkg-config git
       libeigen3-dev libboost-dev libarmadillo-dev
       libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
-      libcli11-dev libtoml11-dev nlohmann-json3-dev libpcg-cpp-dev libssl-dev)
+      libcli11-dev libtoml11-dev nlohmann-json3-dev libpcg-cpp-dev libssl-dev python3)
 case $profile in
   build) ;;
   # texlive-latex-extra: longtable's companions (booktabs is in -recommended); lmodern and

@@ -57,3 +57,7 @@ target_link_libraries(twofacets PRIVATE twofacets::core CLI11::CLI11 twofacets::
 set_target_properties(twofacets PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_sources(twofacets_core PRIVATE study/scale_plan.cpp study/scale.cpp)  # the scale study (issue 15 item 3)
 target_sources(twofacets PRIVATE cli/scale_command.cpp)  # issue 15 item 3
+# The agent protocol (issue 24): an agent in any language as a process, the environment's side
+# of P6, and the agent's side for C++ agents built against the installed package.
+target_sources(twofacets_core PRIVATE agent/protocol.cpp agent/command.cpp agent/process.cpp agent/session.cpp
+  agent/episodes.cpp agent/external_run.cpp agent/endpoint.cpp)

@@ -123,3 +123,22 @@ set_tests_properties(slurm_test PROPERTIES SKIP_RETURN_CODE 77)
 # Study shards on one machine (O11): shards side by side and the finishing pass equal to the
 # unsharded run for the three studies, the locks, bad --shard values.
 twofacets_script_test(reproduce_study_shards_test reproduce 300 reproduce/study_shards_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
+# The agent protocol (issue 24, docs/agent-protocol.md, P6): the messages and every refusal of an
+# answer (protocol); the echo agent through the pipe equal to its policy in process, thread-count
+# independence, the manifest and identity (external_run); the Python Boltzmann learner against
+# q_tmin0.05 at fixed seeds, and the same test failing for agents that misread states or rewards
+# (agreement); every bad agent of the issue's item 6 on the command line (bad_agents); the
+# installed package used by an outside project (installed_package).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+twofacets_area_tests(agent unit protocol external_run agreement)
+foreach(suite IN ITEMS external_run agreement)
+  target_compile_definitions(${suite}_test PRIVATE TWOFACETS_PYTHON="${Python3_EXECUTABLE}"
+    TWOFACETS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/agents"
+    TWOFACETS_ECHO_AGENT="$<TARGET_FILE:twofacets_echo_agent>")
+  add_dependencies(${suite}_test twofacets_echo_agent)
+endforeach()
+target_link_libraries(external_run_test PRIVATE nlohmann_json::nlohmann_json)
+twofacets_script_test(bad_agents_test unit 300 agent/bad_agents_test.sh $<TARGET_FILE:twofacets> ${spec}
+                      ${data}/agents ${Python3_EXECUTABLE})
+twofacets_script_test(installed_package_test unit 600 agent/installed_package_test.sh ${PROJECT_SOURCE_DIR}
+                      ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE})

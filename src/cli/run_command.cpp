@@ -1,15 +1,19 @@
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
+#include "agent/external_run.hpp"
 #include "cli/commands.hpp"
 #include "cli/common_flags.hpp"
 #include "config/spec.hpp"
 #include "core/error.hpp"
 #include "core/seal.hpp"
 #include "run/identity.hpp"
+#include "run/format.hpp"
 #include "run/output.hpp"
 #include "run/run_folder.hpp"
 #include "run/steps_output.hpp"
@@ -23,14 +27,36 @@ struct RunOptions {
   std::vector<std::string> sets;
   int threads = 0;
   bool replace = false;
+  std::string agentCmd, agentFile, agentName;  // P6: an external agent (docs/agent-protocol.md)
+  double agentTimeout = 30;
 };
+
+// The longest --agent-timeout: a day per answer.
+constexpr double kMaxAgentTimeout = 86400;
+
+agent::ExternalAgentOptions externalOptions(const RunOptions& o) {
+  if (!(o.agentTimeout > 0) || o.agentTimeout > kMaxAgentTimeout)
+    throw InputError("--agent-timeout " + formatDouble(o.agentTimeout) + ": must be above 0 and at most 86400 seconds");
+  agent::SessionOptions session;
+  session.timeout = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(o.agentTimeout));
+  return {o.agentCmd, o.agentFile, o.agentName, session};
+}
 }  // namespace
 
 Action addRun(CLI::App& app, const std::vector<std::string>& argv) {
   auto o = std::make_shared<RunOptions>();
   auto* cmd = app.add_subcommand("run", "Run seeds of one agent on one scenario; write epochs.csv (steps.csv under a time-step budget) and manifest.json");
   cmd->add_option("--scenario", o->scenario, "Scenario name in spec/scenarios (S1, S2, blocking, shortcut) or a .toml file")->required();
-  cmd->add_option("--agent", o->agent, "Agent preset in spec/agents (q_tmin0.05, q_tmin1.5, q_tmin2, rbe, dae, rbdae, egreedy_q, dynaq, dynaq_plus, action_bonus) or a .toml file")->required();
+  auto* preset = cmd->add_option("--agent", o->agent, "Agent preset in spec/agents (q_tmin0.05, q_tmin1.5, q_tmin2, rbe, dae, rbdae, egreedy_q, dynaq, dynaq_plus, action_bonus) or a .toml file");
+  auto* external = cmd->add_option("--agent-cmd", o->agentCmd,
+                                   "Instead of --agent: a command that plays through the agent protocol "
+                                   "(docs/agent-protocol.md), e.g. 'python3 examples/agents/boltzmann_q.py'");
+  preset->excludes(external);
+  cmd->add_option("--agent-file", o->agentFile, "With --agent-cmd: the file whose SHA-256 the manifest records (default: the program if it is a path, else the first word naming a file)")->needs(external);
+  cmd->add_option("--agent-name", o->agentName, "With --agent-cmd: the agent's name in the rows and streams (default: the agent file's stem)")->needs(external);
+  addNumberOption(cmd, "--agent-timeout", o->agentTimeout, "With --agent-cmd: seconds the agent may take for one answer")
+      ->capture_default_str()->needs(external);
   cmd->add_option("--set", o->sets, "Override a parameter, key=value (keys: spec/agents/base.toml, spec/scenarios/base.toml); repeatable");
   cmd->add_option("--seeds", o->seeds, "Seed range A-B, inclusive")->capture_default_str();
   addThreadsFlag(cmd, o->threads, "Worker threads, 0 to 1024 (0: all cores)");
@@ -41,7 +67,14 @@ Action addRun(CLI::App& app, const std::vector<std::string>& argv) {
   return [o, argv]() -> int {
     const int threads = resolveThreads(o->threads, "--threads");
     const SeedRange seeds = parseSeedRange(o->seeds, "--seeds");
-    const RunConfig config = resolveRun(specDir(o->spec), o->scenario, o->agent, o->sets);
+    if (o->agent.empty() && o->agentCmd.empty()) throw InputError("run: give an agent, --agent PRESET or --agent-cmd COMMAND");
+    std::optional<agent::ExternalAgentOptions> externalAgent;
+    std::optional<agent::ExternalRunConfig> externalRun;
+    if (!o->agentCmd.empty()) {
+      externalAgent = externalOptions(*o);
+      externalRun = agent::resolveExternalRun(specDir(o->spec), o->scenario, *externalAgent, o->sets);
+    }
+    const RunConfig config = externalRun ? externalRun->config : resolveRun(specDir(o->spec), o->scenario, o->agent, o->sets);
     const bool budget = config.scenario.timeBudget();  // P5: steps.csv instead of epochs.csv (O9)
     if (budget) requireStepsFit(seeds, config.scenario.budgetSteps, "--seeds");
     else requireResultsFit(seeds, config.scenario.epochs, "--seeds");
@@ -59,6 +92,13 @@ Action addRun(CLI::App& app, const std::vector<std::string>& argv) {
                      static_cast<unsigned long long>(total));
         if (done == total) std::fprintf(stderr, "\n");
       };
+    if (externalRun) {
+      const std::string logs = (std::filesystem::path(o->out) / "agent-logs").string();
+      const auto results = agent::runExternalSeeds(scenario, *externalRun, externalAgent->session, logs, seeds, threads, progress);
+      auto files = agent::externalRunFiles(scenario, *externalRun, results, seeds, threads, argv);
+      writeRunFolder(o->out, o->replace, "--out", files.dataName, std::move(files.data), std::move(files.manifest));
+      return 0;
+    }
     const std::string params = runParamsSha256(config);
     std::string csv = budget ? sealCsv(runStepsCsv(scenario, config.agent, config.rootSeed, seeds, threads, progress), params)
                              : sealCsv(runEpochsCsv(scenario, config.agent, config.rootSeed, seeds, threads, progress), params);

@@ -79,6 +79,12 @@ Settings Settings::takePrefix(const std::string& prefix) {
   return out;
 }
 
+Settings Settings::only(const std::vector<std::string>& keys) const {
+  Settings out;
+  for (const auto& k : keys) out.entries_.emplace(k, get(k));
+  return out;
+}
+
 bool Settings::trySet(const std::string& key, const std::string& value) {
   auto it = entries_.find(key);
   if (it == entries_.end()) return false;

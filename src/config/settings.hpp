@@ -35,6 +35,9 @@ class Settings {
   // ("agent.learning.gamma" under "agent." becomes "learning.gamma"), origins kept.
   Settings takePrefix(const std::string& prefix);
 
+  // A copy holding only `keys` (each must be here), origins kept.
+  Settings only(const std::vector<std::string>& keys) const;
+
   bool has(const std::string& key) const { return entries_.count(key) != 0; }
   double number(const std::string& key) const;  // finite; ints accepted
   long long integer(const std::string& key) const;

@@ -74,8 +74,17 @@ void applySets(const std::vector<std::string>& sets, Layered& agent, Layered& sc
 
 RunConfig resolveRun(const std::string& specDir, const std::string& scenarioArg,
                      const std::string& agentArg, const std::vector<std::string>& sets) {
-  RunConfig c{{}, {}, loadAgentSettings(specDir, agentArg, "--agent"),
-              loadScenarioSettings(specDir, scenarioArg, "--scenario"), 0, {}};
+  return resolveRunWith(specDir, scenarioArg, loadAgentSettings(specDir, agentArg, "--agent"), sets);
+}
+
+Layered baseAgentLayer(const std::string& specDir, const std::string& name) {
+  const std::string base = specDir + "/agents/base.toml";
+  return {name, Settings::fromFile(base), {base}, {}};
+}
+
+RunConfig resolveRunWith(const std::string& specDir, const std::string& scenarioArg, Layered agentLayer,
+                         const std::vector<std::string>& sets) {
+  RunConfig c{{}, {}, std::move(agentLayer), loadScenarioSettings(specDir, scenarioArg, "--scenario"), 0, {}};
   c.agentLayer.settings.overlay(c.scenarioLayer.agentOverlay);  // P5: the scenario's protocol
   applySets(sets, c.agentLayer, c.scenarioLayer);
   c.agent = agentFromSettings(c.agentLayer.name, c.agentLayer.settings);

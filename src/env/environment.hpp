@@ -22,6 +22,11 @@ struct Rewards {
   double goal = 0;
 };
 
+// E2: a step's reward depends on its kind only.
+inline double stepReward(const Rewards& r, StepKind kind) {
+  return kind == StepKind::Goal ? r.goal : kind == StepKind::Bump ? r.bump : r.move;
+}
+
 struct Transition {
   int next;       // the state after the step (the same state for a bump)
   StepKind kind;

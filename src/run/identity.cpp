@@ -11,6 +11,10 @@ std::string runParamsSha256(const RunConfig& c) {
   InputsHash h;
   h.add("format", "twofacets run params v1");
   h.add("scenario", c.scenario.name).add("agent", c.agent.name).add("root_seed", std::to_string(c.rootSeed));
+  if (c.external)  // P6: the program, its arguments and its file's content play the preset's part
+    h.add("agent.external", c.external->identity)
+        .add("agent.file_sha256", c.external->fileSha256)
+        .add("agent.protocol", std::to_string(c.external->protocol));
   for (const auto& [k, s] : c.agentLayer.settings.entries()) h.add("agent." + k, formatValue(s.value));
   // A maze is named by its file's stem (the maze column of epochs.csv) and its content, not by
   // the path that reached it: the same mazes from another checkout, node or study folder give

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -43,6 +44,13 @@ struct LineBuffer {
     if (ec != std::errc()) throw std::length_error("epochs.csv line too long");
     p = end;
   }
+  // P6: what an external agent did not report is an empty field (NaN, or a count below 0).
+  void optional(double v) {
+    if (!std::isnan(v)) number(v);
+  }
+  void optionalCount(int v) {
+    if (v >= 0) number(v);
+  }
   void comma() { text(","); }
 };
 
@@ -63,10 +71,13 @@ void requireResultsFit(const SeedRange& seeds, int epochs, const std::string& fl
   requireRowsFit(seeds, static_cast<std::uint64_t>(std::max(epochs, 0)), 22, "epochs", "an epochs.csv", flag);
 }
 
-std::string epochsCsvLines(const Scenario& scenario, const AgentParams& agent, const SeedResult& r) {
+std::string epochsCsvLines(const Scenario& scenario, const AgentParams& agent, const SeedResult& r,
+                           std::span<const double> extras) {
   std::string out;
   out.reserve(r.epochs.size() * 80);
-  for (const auto& e : r.epochs) {
+  const std::size_t perEpoch = r.epochs.empty() ? 0 : extras.size() / r.epochs.size();
+  for (std::size_t k = 0; k < r.epochs.size(); ++k) {
+    const EpochRecord& e = r.epochs[k];
     LineBuffer l;
     l.text(scenario.params.name), l.comma(), l.text(agent.name), l.comma();
     l.number(r.seed), l.comma();
@@ -74,23 +85,30 @@ std::string epochsCsvLines(const Scenario& scenario, const AgentParams& agent, c
     l.text(scenario.phases[static_cast<std::size_t>(e.phase)].name), l.comma();
     l.number(e.steps), l.comma();
     l.text(e.reachedGoal ? "1," : "0,");
-    l.number(e.estimationError), l.comma();
-    l.number(e.detections), l.comma();
-    l.number(e.temperature), l.comma();
-    l.number(e.learningRate);
-    l.text("\n");
+    l.optional(e.estimationError), l.comma();
+    l.optionalCount(e.detections), l.comma();
+    l.optional(e.temperature), l.comma();
+    l.optional(e.learningRate);
     out.append(l.buf, l.p);
+    for (std::size_t c = 0; c < perEpoch; ++c) {
+      LineBuffer x;
+      x.comma(), x.optional(extras[k * perEpoch + c]);
+      out.append(x.buf, x.p);
+    }
+    out += '\n';
   }
   return out;
 }
 
 namespace {
-std::string joinCsv(const std::vector<std::string>& parts) {
-  std::size_t size = std::char_traits<char>::length(kEpochsHeader) + 1;
+std::string joinCsv(const std::vector<std::string>& parts, const std::vector<std::string>& extraColumns = {}) {
+  std::string header = kEpochsHeader;
+  for (const auto& c : extraColumns) header += "," + c;
+  std::size_t size = header.size() + 1;
   for (const auto& p : parts) size += p.size();
   std::string out;
   out.reserve(size);
-  out += kEpochsHeader;
+  out += header;
   out += '\n';
   for (const auto& p : parts) out += p;
   return out;
@@ -99,10 +117,17 @@ std::string joinCsv(const std::vector<std::string>& parts) {
 
 std::string epochsCsv(const Scenario& scenario, const AgentParams& agent,
                       const std::vector<SeedResult>& results) {
+  return epochsCsv(scenario, agent, results, {}, {});
+}
+
+std::string epochsCsv(const Scenario& scenario, const AgentParams& agent, const std::vector<SeedResult>& results,
+                      const std::vector<std::string>& extraColumns, const std::vector<std::vector<double>>& extras) {
   std::vector<std::string> parts;
   parts.reserve(results.size());
-  for (const auto& r : results) parts.push_back(epochsCsvLines(scenario, agent, r));
-  return joinCsv(parts);
+  for (std::size_t i = 0; i < results.size(); ++i)
+    parts.push_back(epochsCsvLines(scenario, agent, results[i],
+                                   i < extras.size() ? std::span<const double>(extras[i]) : std::span<const double>()));
+  return joinCsv(parts, extraColumns);
 }
 
 std::string runEpochsCsv(const Scenario& scenario, const AgentParams& agent, std::uint64_t rootSeed,
@@ -147,6 +172,11 @@ nlohmann::ordered_json manifestDocument(const RunConfig& c, SeedRange seeds, int
   j["agent_parameters"] = ap;
   j["scenario_parameters"] = sp;
   j["parameter_origins"] = {{"agent", af}, {"scenario", sf}};
+  if (c.external) {  // P6: the agent that played, as a process through the protocol
+    const auto& x = *c.external;
+    j["external_agent"] = {{"command", x.command},    {"identity", x.identity}, {"file", x.file},
+                           {"file_sha256", x.fileSha256}, {"protocol", x.protocol}, {"columns", x.columns}};
+  }
   ordered_json files = ordered_json::object();
   for (const auto& f : c.files) files[f] = sha256File(f, kSpecFileLimit);
   j["spec_files_sha256"] = files;

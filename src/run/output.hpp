@@ -2,6 +2,7 @@
 // O1-O2 (spec/algorithms.md): what a run writes. Files are written to a temporary name in the
 // same folder and renamed, so a failed run never leaves a half-written file.
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -30,8 +31,15 @@ void requireRowsFit(const SeedRange& seeds, std::uint64_t rowsPerSeed, std::uint
 // (sealCsv(body, runParamsSha256(config)), core/seal.hpp).
 std::string epochsCsv(const Scenario& scenario, const AgentParams& agent,
                       const std::vector<SeedResult>& results);
+// The same for an external agent (P6): the columns it declared follow learning_rate, `extras[i]`
+// holding seed i's values epoch by epoch; what it did not report is an empty field (NaN, or
+// detections below 0).
+std::string epochsCsv(const Scenario& scenario, const AgentParams& agent, const std::vector<SeedResult>& results,
+                      const std::vector<std::string>& extraColumns, const std::vector<std::vector<double>>& extras);
 // One seed's lines of epochs.csv (no header): epochsCsv is the header and these in seed order.
-std::string epochsCsvLines(const Scenario& scenario, const AgentParams& agent, const SeedResult& result);
+// `extras`: the seed's extra columns, epochs x columns row-major (P6), or none.
+std::string epochsCsvLines(const Scenario& scenario, const AgentParams& agent, const SeedResult& result,
+                           std::span<const double> extras = {});
 // runSeeds and epochsCsv in one, each seed's lines formatted by the thread that ran it: the
 // same bytes as epochsCsv(runSeeds(...)), with no serial formatting pass after the seeds.
 std::string runEpochsCsv(const Scenario& scenario, const AgentParams& agent, std::uint64_t rootSeed,

@@ -57,6 +57,16 @@ double estimationError(const QTable& q, const std::vector<PathCell>& path, const
   return e;
 }
 
+double estimationError(const std::vector<double>& v, const std::vector<PathCell>& path,
+                       const std::vector<double>& vstar) {
+  double e = 0;
+  for (const auto& c : path) {
+    const auto s = static_cast<std::size_t>(c.state);
+    e += c.weight * std::fabs(vstar[s] - v[s]);
+  }
+  return e;
+}
+
 namespace {
 
 using loop::DetectorMode;

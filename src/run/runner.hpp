@@ -91,5 +91,8 @@ std::vector<double> phaseOptimalValues(const MazePhase& phase, const ScenarioPar
 
 // P3: sum over the optimal-path cells of weight * |V*(s) - max_a Q(s, a)|.
 double estimationError(const QTable& q, const std::vector<PathCell>& path, const std::vector<double>& vstar);
+// P3 from values V(s) an agent reports for every state (an external agent, P6).
+double estimationError(const std::vector<double>& v, const std::vector<PathCell>& path,
+                       const std::vector<double>& vstar);
 
 }  // namespace twofacets

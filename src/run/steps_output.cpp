@@ -43,10 +43,8 @@ std::string stepsCsvLines(const Scenario& scenario, const AgentParams& agent, co
   return out;
 }
 
-std::string runStepsCsv(const Scenario& scenario, const AgentParams& agent, std::uint64_t rootSeed, SeedRange seeds,
-                        int threads, const ProgressFn& progress) {
-  const SeedFormatFn lines = [&](const SeedResult& r) { return stepsCsvLines(scenario, agent, r); };
-  const auto parts = runSeedsFormatted(scenario, agent, rootSeed, seeds, threads, lines, progress);
+namespace {
+std::string joinSteps(const std::vector<std::string>& parts) {
   std::size_t size = std::char_traits<char>::length(kStepsHeader) + 1;
   for (const auto& p : parts) size += p.size();
   std::string out;
@@ -55,6 +53,20 @@ std::string runStepsCsv(const Scenario& scenario, const AgentParams& agent, std:
   out += '\n';
   for (const auto& p : parts) out += p;
   return out;
+}
+}  // namespace
+
+std::string runStepsCsv(const Scenario& scenario, const AgentParams& agent, std::uint64_t rootSeed, SeedRange seeds,
+                        int threads, const ProgressFn& progress) {
+  const SeedFormatFn lines = [&](const SeedResult& r) { return stepsCsvLines(scenario, agent, r); };
+  return joinSteps(runSeedsFormatted(scenario, agent, rootSeed, seeds, threads, lines, progress));
+}
+
+std::string stepsCsv(const Scenario& scenario, const AgentParams& agent, const std::vector<SeedResult>& results) {
+  std::vector<std::string> parts;
+  parts.reserve(results.size());
+  for (const auto& r : results) parts.push_back(stepsCsvLines(scenario, agent, r));
+  return joinSteps(parts);
 }
 
 std::string stepsManifestJson(const RunConfig& c, SeedRange seeds, int threads, const std::vector<std::string>& argv,

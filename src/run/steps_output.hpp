@@ -23,6 +23,9 @@ std::string stepsCsvLines(const Scenario& scenario, const AgentParams& agent, co
 std::string runStepsCsv(const Scenario& scenario, const AgentParams& agent, std::uint64_t rootSeed,
                         SeedRange seeds, int threads, const ProgressFn& progress = {});
 
+// The header and the rows of seeds already run (an external agent's, P6).
+std::string stepsCsv(const Scenario& scenario, const AgentParams& agent, const std::vector<SeedResult>& results);
+
 // The manifest of such a run: manifestJson's document with steps.csv under "outputs" (O9).
 std::string stepsManifestJson(const RunConfig& config, SeedRange seeds, int threads,
                               const std::vector<std::string>& argv, std::string_view sealedSteps);

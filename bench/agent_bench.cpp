@@ -76,7 +76,7 @@ Rng streamOf(const AgentSetup& s, std::uint64_t seed) {
   return makeStream(s.run.config.rootSeed, "S1", s.run.config.agent.name, seed);
 }
 
-const std::vector<std::string> kUniformSets{"epoch.count=20"};
+const std::vector<std::string> kUniformSets{"epoch.count=20", "maze.change_epoch=11"};
 
 void inProcess(benchmark::State& state) {
   const auto s = setup(TWOFACETS_ECHO_AGENT, "echo", kUniformSets);
@@ -146,7 +146,7 @@ void registerAgentBenchmarks() {
   benchmark::RegisterBenchmark("agent/overhead/echo", overhead)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
   benchmark::RegisterBenchmark("agent/pipe/random_agent.py",
                                [examples](benchmark::State& st) {
-                                 piped(st, "python3 " + examples + "/random_agent.py", "random_agent", {"epoch.count=2"});
+                                 piped(st, "python3 " + examples + "/random_agent.py", "random_agent", {"epoch.count=2", "maze.change_epoch=2"});
                                })
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond);

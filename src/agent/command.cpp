@@ -82,6 +82,17 @@ bool isFile(const std::string& p) {
   return fs::is_regular_file(p, ec);
 }
 
+// Programs that run a script named later on their command line: for them the script is the
+// agent file. "python3.11", "pypy3" and the like count by their prefix.
+bool isInterpreter(const std::string& program) {
+  const std::string name = fs::path(program).filename().string();
+  for (std::string_view p : {"python", "pypy", "node", "nodejs", "deno", "bun", "Rscript", "julia", "ruby", "perl",
+                             "php", "lua", "octave", "java", "bash", "sh", "dash", "zsh", "env", "uv", "conda"})
+    if (name == p || (name.starts_with(p) && name.find_first_not_of("0123456789.", p.size()) == std::string::npos))
+      return true;
+  return false;
+}
+
 }  // namespace
 
 AgentCommand resolveAgentCommand(const std::string& text, const std::string& agentFile, const std::string& flag,
@@ -93,23 +104,24 @@ AgentCommand resolveAgentCommand(const std::string& text, const std::string& age
     c.file = agentFile;
     for (std::size_t i = 0; i < c.words.size(); ++i)
       if (c.words[i] == agentFile) fileWord = i;
-  } else if (c.words[0].find('/') != std::string::npos) {
-    if (!isFile(c.words[0])) throw InputError(flag + " " + text + ": no such file '" + c.words[0] + "'");
-    c.file = c.words[0];
-    fileWord = 0;
   } else {
-    for (std::size_t i = 1; i < c.words.size() && c.file.empty(); ++i)
-      if (isFile(c.words[i])) c.file = c.words[i], fileWord = i;
+    if (isInterpreter(c.words[0]))
+      for (std::size_t i = 1; i < c.words.size() && c.file.empty(); ++i)
+        if (isFile(c.words[i])) c.file = c.words[i], fileWord = i;
     if (c.file.empty()) {
       c.file = onPath(c.words[0]);
-      if (c.file.empty())
-        throw InputError(flag + " " + text + ": '" + c.words[0] + "' is not a program on PATH, and no word names a file");
+      fileWord = 0;
+      if (!isFile(c.file))
+        throw InputError(flag + " " + text + ": no such program '" + c.words[0] + "'" +
+                         (c.words[0].find('/') == std::string::npos ? " on PATH" : ""));
     }
   }
   c.fileSha256 = sha256File(c.file, kResultsFileLimit);
-  std::string id = fs::path(c.words[0]).filename().string();
-  if (fileWord == 0) id = "<agent-file>";
-  for (std::size_t i = 1; i < c.words.size(); ++i) id += " " + (i == fileWord ? std::string("<agent-file>") : c.words[i]);
+  std::string id = fileWord == 0 ? "<agent-file>" : fs::path(c.words[0]).filename().string();
+  for (std::size_t i = 1; i < c.words.size(); ++i) {
+    id += ' ';
+    id += i == fileWord ? std::string("<agent-file>") : c.words[i];
+  }
   c.identity = id;
   return c;
 }

@@ -23,9 +23,11 @@ struct AgentCommand {
 // unclosed quote is an InputError naming `flag`.
 std::vector<std::string> splitCommand(const std::string& text, const std::string& flag);
 
-// The agent file is `agentFile` if given, else the program when words[0] is a path (holds a
-// '/'), else the first later word naming an existing regular file (`python3 my_agent.py`), else
-// the program found on PATH. An InputError naming the flag if it cannot be read.
+// The agent file is `agentFile` if given; else, when the program is an interpreter (python3,
+// node, Rscript, julia, bash, ...), the first later word naming an existing regular file
+// (`python3 my_agent.py --t0 9` gives my_agent.py); else the program itself (`./my_agent conf`
+// gives ./my_agent), found on PATH when its word has no '/'. An InputError naming the flag when
+// there is no such program or file.
 AgentCommand resolveAgentCommand(const std::string& text, const std::string& agentFile, const std::string& flag,
                                  const std::string& fileFlag);
 

@@ -157,8 +157,7 @@ std::optional<SuiteMessage> parseSuiteMessage(std::string_view line, std::string
 }
 
 std::string readyLine(const std::vector<std::string>& columns) {
-  std::string out = R"({"protocol":)";
-  appendNumber(out, kProtocolVersion);
+  std::string out = R"({"protocol":)" + std::to_string(kProtocolVersion);
   if (!columns.empty()) {
     out += R"(,"columns":[)";
     for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? ",\"" : "\"") + columns[i] + "\"";

@@ -1,10 +1,10 @@
 #include "agent/process.hpp"
 
 #include <fcntl.h>
-#include <poll.h>
-#include <pthread.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/socket.h>
+#include <sys/time.h>
 #include <sys/uio.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,45 +25,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// poll's timeout for a deadline: at least 1 ms while any time is left, 0 once it has passed.
-int pollMillis(Clock::time_point deadline) {
-  const auto left = deadline - Clock::now();
-  if (left <= Clock::duration::zero()) return 0;
-  const auto ms = std::chrono::ceil<std::chrono::milliseconds>(left).count();
-  return static_cast<int>(std::min<long long>(ms, 1 << 30));
+timeval toTimeval(Clock::duration d) {
+  const auto us = std::max<long long>(1, std::chrono::duration_cast<std::chrono::microseconds>(d).count());
+  return {static_cast<time_t>(us / 1000000), static_cast<suseconds_t>(us % 1000000)};  // {0, 0} would mean forever
 }
 
-// A write into a pipe whose reader has gone raises SIGPIPE, which would end the whole suite
-// without a word. While a line is written SIGPIPE is blocked in this thread, and one the write
-// raised is taken back, so the write just fails with EPIPE; the process-wide disposition is
-// never touched (the library has no global state).
-class SigpipeBlock {
- public:
-  SigpipeBlock() {
-    sigemptyset(&pipe_);
-    sigaddset(&pipe_, SIGPIPE);
-    sigset_t pending;
-    sigpending(&pending);
-    wasPending_ = sigismember(&pending, SIGPIPE) == 1;
-    pthread_sigmask(SIG_BLOCK, &pipe_, &old_);
-  }
-  ~SigpipeBlock() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
-  SigpipeBlock(const SigpipeBlock&) = delete;
-  SigpipeBlock& operator=(const SigpipeBlock&) = delete;
-  void takeBack() {
-    if (wasPending_) return;  // not ours to take
-    const timespec zero{};
-    sigtimedwait(&pipe_, nullptr, &zero);
-  }
-
- private:
-  sigset_t pipe_{}, old_{};
-  bool wasPending_ = false;
-};
-
-void setNonBlocking(int fd) {
-  const int flags = fcntl(fd, F_GETFL);
-  if (flags >= 0) fcntl(fd, F_SETFL, flags | O_NONBLOCK);
+void setTimeout(int fd, int option, Clock::duration d) {
+  const timeval tv = toTimeval(d);
+  setsockopt(fd, SOL_SOCKET, option, &tv, sizeof tv);
 }
 
 std::string joinWords(const std::vector<std::string>& words) {
@@ -85,18 +54,20 @@ std::string describeWaitStatus(int status) {
   return "ended with wait status " + std::to_string(status);
 }
 
-AgentProcess::AgentProcess(const std::vector<std::string>& words, const std::string& logPath) : logPath_(logPath) {
+AgentProcess::AgentProcess(const std::vector<std::string>& words, const std::string& logPath, Duration timeout)
+    : timeout_(timeout), logPath_(logPath) {
   if (words.empty()) throw AgentCrashed("cannot start an agent from an empty command");
   int in[2] = {-1, -1}, out[2] = {-1, -1};
-  if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0) {
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, in) != 0 ||
+      socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, out) != 0) {
     const int err = errno;
     for (int fd : {in[0], in[1], out[0], out[1]})
       if (fd >= 0) ::close(fd);
-    throw AgentCrashed("cannot start '" + joinWords(words) + "': cannot make its pipes: " + std::strerror(err));
+    throw AgentCrashed("cannot start '" + joinWords(words) + "': cannot make its stdin and stdout: " + std::strerror(err));
   }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, in[0], 0);   // dup2 clears close-on-exec
+  posix_spawn_file_actions_adddup2(&actions, in[1], 0);  // dup2 clears close-on-exec
   posix_spawn_file_actions_adddup2(&actions, out[1], 1);
   posix_spawn_file_actions_addopen(&actions, 2, logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   // The agent starts with no signal blocked and SIGPIPE at its default, whatever this thread has.
@@ -115,19 +86,21 @@ AgentProcess::AgentProcess(const std::vector<std::string>& words, const std::str
   const int rc = posix_spawnp(&pid_, argv[0], &actions, &attr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
-  ::close(in[0]);
+  ::close(in[1]);
   ::close(out[1]);
   if (rc != 0) {
-    ::close(in[1]);
+    ::close(in[0]);
     ::close(out[0]);
     pid_ = -1;
     throw AgentCrashed("cannot start '" + joinWords(words) + "': " + std::strerror(rc) +
                        (rc == ENOENT ? " (no such program, or the log " + logPath + " cannot be created)" : ""));
   }
-  toAgent_ = in[1];
+  toAgent_ = in[0];
   fromAgent_ = out[0];
-  setNonBlocking(toAgent_);
-  setNonBlocking(fromAgent_);
+  shutdown(toAgent_, SHUT_RD);  // each socket carries one direction, as a pipe would
+  shutdown(fromAgent_, SHUT_WR);
+  setTimeout(toAgent_, SO_SNDTIMEO, timeout_);
+  receiveTimeout(timeout_);
   buffer_.resize(std::size_t{64} << 10);
 }
 
@@ -150,45 +123,45 @@ void AgentProcess::kill() {
   reaped_ = true;
 }
 
-ProcessEvent AgentProcess::send(std::string_view line, Clock::time_point deadline) {
+void AgentProcess::receiveTimeout(Duration d) {
+  if (d == receiveTimeoutSet_) return;
+  setTimeout(fromAgent_, SO_RCVTIMEO, d);
+  receiveTimeoutSet_ = d;
+}
+
+ProcessEvent AgentProcess::send(std::string_view line) {
   if (toAgent_ < 0) return ProcessEvent::Closed;
   char newline = '\n';
   iovec parts[2] = {{const_cast<char*>(line.data()), line.size()}, {&newline, 1}};
   std::size_t left = line.size() + 1;
-  SigpipeBlock block;
+  msghdr m{};
+  m.msg_iov = parts;
+  m.msg_iovlen = 2;
   for (;;) {
-    iovec* first = parts[0].iov_len > 0 ? &parts[0] : &parts[1];
-    const int count = first == &parts[0] ? 2 : 1;
-    const ssize_t n = ::writev(toAgent_, first, count);
-    if (n >= 0) {
-      auto done = static_cast<std::size_t>(n);
-      left -= done;
-      if (left == 0) return ProcessEvent::Ok;
-      for (iovec& p : parts) {
-        const std::size_t take = std::min(done, p.iov_len);
-        p.iov_base = static_cast<char*>(p.iov_base) + take;
-        p.iov_len -= take;
-        done -= take;
-      }
-      continue;
+    const ssize_t n = ::sendmsg(toAgent_, &m, MSG_NOSIGNAL);  // a gone reader is EPIPE, not SIGPIPE
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return errno == EAGAIN || errno == EWOULDBLOCK ? ProcessEvent::Timeout : ProcessEvent::Closed;
     }
-    if (errno == EINTR) continue;
-    if (errno == EPIPE) {
-      block.takeBack();
-      return ProcessEvent::Closed;
+    auto done = static_cast<std::size_t>(n);
+    left -= done;
+    if (left == 0) return ProcessEvent::Ok;
+    for (iovec& p : parts) {  // a partial write: what is left of the two parts
+      const std::size_t take = std::min(done, p.iov_len);
+      p.iov_base = static_cast<char*>(p.iov_base) + take;
+      p.iov_len -= take;
+      done -= take;
     }
-    if (errno != EAGAIN && errno != EWOULDBLOCK) return ProcessEvent::Closed;
-    pollfd p{toAgent_, POLLOUT, 0};
-    const int r = ::poll(&p, 1, pollMillis(deadline));
-    if (r == 0) return ProcessEvent::Timeout;
-    if (r < 0 && errno != EINTR) return ProcessEvent::Closed;
+    if (parts[0].iov_len == 0) m.msg_iov = &parts[1], m.msg_iovlen = 1;
   }
 }
 
-ProcessEvent AgentProcess::receive(std::string_view& line, Clock::time_point deadline) {
+ProcessEvent AgentProcess::receive(std::string_view& line) {
   // buffer_[consumed_, filled_) holds what was read and not returned; [consumed_, scanned_) has
   // no '\n'. The returned line is left in place until the next call.
   if (consumed_ == filled_) consumed_ = scanned_ = filled_ = 0;
+  const auto deadline = Clock::now() + timeout_;
+  receiveTimeout(timeout_);
   for (;;) {
     const char* begin = buffer_.data();
     if (const void* nl = std::memchr(begin + scanned_, '\n', filled_ - scanned_)) {
@@ -211,39 +184,38 @@ ProcessEvent AgentProcess::receive(std::string_view& line, Clock::time_point dea
       }
       if (filled_ == buffer_.size()) buffer_.resize(std::min(buffer_.size() * 2, kMaxLineBytes + 2));
     }
-    const ssize_t n = ::read(fromAgent_, buffer_.data() + filled_, buffer_.size() - filled_);
+    if (filled_ > consumed_) {  // a partial line: the rest must come within what is left of the wait
+      const auto left = deadline - Clock::now();
+      if (left <= Duration::zero()) return ProcessEvent::Timeout;
+      receiveTimeout(left);
+    }
+    const ssize_t n = ::recv(fromAgent_, buffer_.data() + filled_, buffer_.size() - filled_, 0);
     if (n > 0) {
       filled_ += static_cast<std::size_t>(n);
       continue;
     }
     if (n == 0) return ProcessEvent::Closed;
     if (errno == EINTR) continue;
-    if (errno != EAGAIN && errno != EWOULDBLOCK) return ProcessEvent::Closed;
-    pollfd p{fromAgent_, POLLIN, 0};
-    const int r = ::poll(&p, 1, pollMillis(deadline));
-    if (r == 0) return ProcessEvent::Timeout;
-    if (r < 0 && errno != EINTR) return ProcessEvent::Closed;
+    return errno == EAGAIN || errno == EWOULDBLOCK ? ProcessEvent::Timeout : ProcessEvent::Closed;
   }
 }
 
-int AgentProcess::finish(Clock::time_point deadline) {
-  closeFd(toAgent_);
+int AgentProcess::finish() {
+  closeFd(toAgent_);  // the agent reads EOF
   char sink[4096];
-  while (fromAgent_ >= 0) {
-    const ssize_t n = ::read(fromAgent_, sink, sizeof sink);
-    if (n > 0) continue;
-    if (n == 0) break;
-    if (errno == EINTR) continue;
-    if (errno != EAGAIN && errno != EWOULDBLOCK) break;
-    pollfd p{fromAgent_, POLLIN, 0};
-    if (::poll(&p, 1, pollMillis(deadline)) == 0) break;  // still open at the deadline
+  receiveTimeout(timeout_);
+  for (;;) {  // what it still writes is not read; its EOF, or the timeout, ends the wait
+    const ssize_t n = ::recv(fromAgent_, sink, sizeof sink, 0);
+    if (n > 0 || (n < 0 && errno == EINTR)) continue;
+    break;
   }
   closeFd(fromAgent_);
-  return reap(deadline);
+  return reap();
 }
 
-int AgentProcess::reap(Clock::time_point deadline) {
+int AgentProcess::reap() {
   if (reaped_) return status_;
+  const auto deadline = Clock::now() + timeout_;
   auto pause = std::chrono::microseconds(100);
   for (;;) {
     const pid_t r = waitpid(pid_, &status_, WNOHANG);

@@ -206,8 +206,14 @@ ReportOrViolation parseEpochReport(std::string_view line, int states, const std:
 }
 
 std::string quoteLine(std::string_view line) {
-  if (line.size() <= kQuoteBytes) return "'" + std::string(line) + "'";
-  return "'" + std::string(line.substr(0, kQuoteBytes)) + "...' (" + std::to_string(line.size()) + " bytes)";
+  std::string out;  // appended, not `"'" + std::string(...)`, which g++ 12 -O2 misreads (-Wrestrict)
+  out += '\'';
+  out.append(line.substr(0, kQuoteBytes));
+  if (line.size() <= kQuoteBytes) return out += '\'';
+  out += "...' (";
+  out += std::to_string(line.size());
+  out += " bytes)";
+  return out;
 }
 
 }  // namespace twofacets::agent

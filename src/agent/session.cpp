@@ -23,7 +23,7 @@ try : commandText_(command.text),
       options_(options),
       states_(hello.states),
       actions_(hello.actions),
-      process_(command.words, logPath) {
+      process_(command.words, logPath, options.timeout) {
   send(helloLine(hello));
   const std::string_view line = receive();
   auto r = parseReady(line);
@@ -51,13 +51,13 @@ void ProcessPolicy::violation(const std::string& what, std::string_view line) {
 }
 
 void ProcessPolicy::crashed(const std::string& when) {
-  const int status = process_.reap(Clock::now() + options_.timeout);
+  const int status = process_.reap();
   throw AgentCrashed(where() + ": the agent " + describeWaitStatus(status) + " " + when + " (its stderr is in " +
                      process_.logPath() + ")");
 }
 
 void ProcessPolicy::send(std::string_view line) {
-  switch (process_.send(line, Clock::now() + options_.timeout)) {
+  switch (process_.send(line)) {
     case ProcessEvent::Ok: return;
     case ProcessEvent::Timeout:
       throw ProtocolError(where() + ": the agent read none of its input for " + describeSeconds(options_.timeout) +
@@ -68,7 +68,7 @@ void ProcessPolicy::send(std::string_view line) {
 
 std::string_view ProcessPolicy::receive() {
   std::string_view line;
-  switch (process_.receive(line, Clock::now() + options_.timeout)) {
+  switch (process_.receive(line)) {
     case ProcessEvent::Ok: return line;
     case ProcessEvent::Timeout:
       throw ProtocolError(where() + ": no answer within " + describeSeconds(options_.timeout) + " (" +
@@ -123,7 +123,7 @@ EpochReport ProcessPolicy::end(double reward, int state, bool terminated) {
 void ProcessPolicy::finish() {
   phase_ = Phase::Bye;
   send(byeLine());
-  const int status = process_.finish(Clock::now() + options_.timeout);
+  const int status = process_.finish();
   if (status != 0)
     throw AgentCrashed(where() + ": the agent " + describeWaitStatus(status) + " (its stderr is in " +
                        process_.logPath() + ")");

@@ -5,6 +5,7 @@
 // write the same epochs.csv byte for byte: the protocol passes states and seeds unchanged.
 #include "agent/policy.hpp"
 #include "core/rng.hpp"
+#include "env/environment.hpp"
 
 namespace twofacets::agent {
 

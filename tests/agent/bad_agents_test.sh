@@ -9,7 +9,7 @@ source "$(dirname "$0")/../cli/cli_script_lib.sh"
 agents=${3:?usage: bad_agents_test.sh TWOFACETS SPEC_DIR AGENTS_DIR PYTHON3}
 python=${4:?usage: bad_agents_test.sh TWOFACETS SPEC_DIR AGENTS_DIR PYTHON3}
 bad="$python $agents/bad_agent.py"
-short=(--scenario S1 --set epoch.count=3 --set epoch.cap=40 --seeds 0-1 --threads 1)
+short=(--scenario S1 --set epoch.count=3 --set maze.change_epoch=3 --set epoch.cap=40 --seeds 0-1 --threads 1)
 
 # expect STATUS PATTERN NAME -- RUN-ARGS...: the run fails with STATUS and one line matching
 # PATTERN (grep -E), names a log that holds the agent's stderr, and leaves no results in its folder.
@@ -62,14 +62,15 @@ expect 2 "seed 0, epoch 3, its report at the end of the epoch: 'values' has 3 nu
   "${short[@]}" --agent-cmd "$bad values 0 3 report"
 expect 2 "seed 0, epoch 1, step 4: a line longer than 1048576 bytes: '\{\"action\": \"xxx.*\.\.\.' \(1048576 bytes\)" megabytes -- \
   "${short[@]}" --agent-cmd "$bad megabytes 0 1 4"
+# (3 s, not less: the handshake waits as long, and Python takes a while to start on a busy machine.)
 start=$(date +%s)
-expect 2 "seed 1, epoch 1, step 3: no answer within 0.5 s \(--agent-timeout; the agent's stderr is in .*\)$" silent -- \
-  "${short[@]}" --agent-cmd "$bad silent 1 1 3" --agent-timeout 0.5
-[ $(($(date +%s) - start)) -lt 20 ] || fail "silent: the timeout of 0.5 s took more than 20 s"
+expect 2 "seed 1, epoch 1, step 3: no answer within 3 s \(--agent-timeout; the agent's stderr is in .*\)$" silent -- \
+  "${short[@]}" --agent-cmd "$bad silent 1 1 3" --agent-timeout 3
+[ $(($(date +%s) - start)) -lt 30 ] || fail "silent: the timeout of 3 s took more than 30 s"
 
 # The same with two threads: the run still stops with one line, whichever seed fails first.
 expect 2 "seed 1, epoch 1, step 2: the action 7 is not from 0 to 3" threads -- \
-  --scenario S1 --set epoch.count=3 --set epoch.cap=40 --seeds 0-3 --threads 2 --agent-cmd "$bad range 1 1 2"
+  --scenario S1 --set epoch.count=3 --set maze.change_epoch=3 --set epoch.cap=40 --seeds 0-3 --threads 2 --agent-cmd "$bad range 1 1 2"
 
 # Bad commands and flags: exit 2 before anything starts.
 expect 2 "^twofacets: --agent-cmd $python a \| b: '\|' is shell syntax" shell -- "${short[@]}" --agent-cmd "$python a | b"

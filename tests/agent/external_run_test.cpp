@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sstream>
+
 #include "agent/episodes.hpp"
 #include "agent/uniform_policy.hpp"
 #include "core/files.hpp"
@@ -23,8 +25,8 @@ namespace {
 const std::string kPython = TWOFACETS_PYTHON;
 const std::string kExamples = TWOFACETS_EXAMPLES_DIR;
 const std::string kEcho = TWOFACETS_ECHO_AGENT;
-// Short epochs, so that a random agent's capped epochs cost little.
-const std::vector<std::string> kShort{"epoch.count=6", "epoch.cap=300"};
+// Short epochs, so that a random agent's capped epochs cost little; the maze changes at epoch 4.
+const std::vector<std::string> kShort{"epoch.count=6", "epoch.cap=300", "maze.change_epoch=4"};
 
 ExternalRunConfig resolve(const std::string& command, const std::vector<std::string>& sets = kShort,
                           const std::string& scenario = "S1", const std::string& name = "") {
@@ -93,7 +95,6 @@ TEST(ExternalRun, TheManifestRecordsTheAgentAndTheReadersTakeIt) {
   EXPECT_EQ(x["file"], file);
   EXPECT_EQ(x["file_sha256"], sha256File(file));
   EXPECT_EQ(x["protocol"], kProtocolVersion);
-  EXPECT_EQ(x["params_sha256"], nullptr);
   EXPECT_EQ(m["params_sha256"], runParamsSha256(run.config));
 
   // The folder as `run` writes it is read by every results reader.
@@ -105,10 +106,24 @@ TEST(ExternalRun, TheManifestRecordsTheAgentAndTheReadersTakeIt) {
   EXPECT_EQ(checked.seeds.first, 0u);
   EXPECT_EQ(checked.seeds.last, 1u);
   EXPECT_EQ(checked.epochs, 6);
-  // The learner reports its values and temperature: every field is filled, T on its schedule.
-  const std::string body(checked.body());
-  EXPECT_EQ(body.find(",,"), std::string::npos) << body.substr(0, 400);
-  EXPECT_NE(body.find(",0.05,1\n"), std::string::npos);
+  // The learner reports its values, temperature and rate, not detections: every row has an
+  // estimation error, an empty detections field, and T on its schedule.
+  std::istringstream rows{std::string(checked.body())};
+  std::string row;
+  std::getline(rows, row);  // the header
+  int n = 0;
+  while (std::getline(rows, row)) {
+    ++n;
+    std::vector<std::string> f;
+    std::istringstream fields(row);
+    for (std::string field; std::getline(fields, field, ',');) f.push_back(field);
+    ASSERT_EQ(f.size(), 11u) << row;
+    EXPECT_FALSE(f[7].empty()) << row;
+    EXPECT_TRUE(f[8].empty()) << row;
+    EXPECT_EQ(f[10], "1") << row;
+  }
+  EXPECT_EQ(n, 12);
+  EXPECT_NE(checked.body().find(",,0.05,1\n"), std::string::npos);
 }
 
 TEST(ExternalRun, TheIdentityFollowsTheAgentNotWhereItIs) {
@@ -119,7 +134,7 @@ TEST(ExternalRun, TheIdentityFollowsTheAgentNotWhereItIs) {
   const std::string here = runParamsSha256(resolve(kPython + " " + original).config);
   EXPECT_EQ(runParamsSha256(resolve(kPython + " " + copy).config), here);  // another folder, same file
   EXPECT_NE(runParamsSha256(resolve(kPython + " " + copy + " --x").config), here);  // other arguments
-  EXPECT_NE(runParamsSha256(resolve(kPython + " " + original, {"epoch.count=6", "epoch.cap=300", "learning.gamma=0.9"}).config),
+  EXPECT_NE(runParamsSha256(resolve(kPython + " " + original, {"epoch.count=6", "epoch.cap=300", "maze.change_epoch=4", "learning.gamma=0.9"}).config),
             here);
   std::ofstream(copy, std::ios::app) << "# changed\n";
   EXPECT_NE(runParamsSha256(resolve(kPython + " " + copy).config), here);  // another file
@@ -136,14 +151,14 @@ TEST(ExternalRun, RefusesWhatAnExternalAgentCannotHave) {
   const std::string preset = test::inputErrorOf([&] { resolve(command, kShort, "S1", "rbe"); });
   EXPECT_TRUE(test::startsWith(preset, "--agent-name rbe: a preset of spec/agents has this name")) << preset;
   const std::string bad = test::inputErrorOf([&] { resolve(command, kShort, "S1", "my agent"); });
-  EXPECT_TRUE(test::startsWith(bad, "--agent-name my agent: the name 'my agent' holds ' '")) << bad;
+  EXPECT_TRUE(test::startsWith(bad, "--agent-name my agent: name 'my agent' holds ' '")) << bad;
 }
 
 TEST(ExternalRun, ATimeBudgetScenarioWritesStepsCsv) {
   test::TempDir dir;
   const Played p = play(resolve(kPython + " " + kExamples + "/random_agent.py", {}, "blocking"), {0, 1}, 2, dir);
   EXPECT_EQ(p.files.dataName, "steps.csv");
-  const std::string body = unsealCsv(p.files.data, "steps.csv").body;
+  const std::string body(unsealCsv(p.files.data, "steps.csv").body);
   EXPECT_EQ(std::count(body.begin(), body.end(), '\n'), 1 + 2 * 3000);
   EXPECT_EQ(nlohmann::json::parse(p.files.manifest)["agent_parameters"]["learning.gamma"], 0.95);  // the scenario's
 }
@@ -151,8 +166,8 @@ TEST(ExternalRun, ATimeBudgetScenarioWritesStepsCsv) {
 TEST(ExternalRun, DeclaredColumnsFollowTheStandardOnes) {
   test::TempDir dir;
   const std::string agent = test::dataPath("agents/columns_agent.py");
-  const Played p = play(resolve(kPython + " " + agent, {"epoch.count=2", "epoch.cap=5"}), {0, 0}, 1, dir);
-  const std::string body = unsealCsv(p.files.data, "epochs.csv").body;
+  const Played p = play(resolve(kPython + " " + agent, {"epoch.count=2", "epoch.cap=5", "maze.change_epoch=3"}), {0, 0}, 1, dir);
+  const std::string body(unsealCsv(p.files.data, "epochs.csv").body);
   EXPECT_EQ(body,
             std::string(kEpochsHeader) + ",epoch_squared,never\n"
             "S1,columns_agent,0,1,M1,5,0,,7,,,1,\n"

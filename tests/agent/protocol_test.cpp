@@ -83,7 +83,7 @@ TEST(AgentProtocol, ActionAnswers) {
   EXPECT_EQ(parseAction(R"({"action":3})", 4).action, 3);
   EXPECT_EQ(parseAction(R"({"action":0})", 4).action, 0);
   EXPECT_EQ(parseAction(R"( {"action": 2} )", 4).action, 2);  // the full parser
-  EXPECT_EQ(parseAction(R"({"action":2}\r)", 4).action, 2);
+  EXPECT_EQ(parseAction("{\"action\":2}\r", 4).action, 2);
   EXPECT_EQ(parseAction(actionLine(1), 4).action, 1);
   auto why = [](std::string_view line) { return parseAction(line, 4).violation.what; };
   EXPECT_EQ(why(R"({"action":4})"), "the action 4 is not from 0 to 3");
@@ -135,7 +135,7 @@ TEST(AgentProtocol, EpochReports) {
   auto why = [&](std::string_view line) { return parseEpochReport(line, 3, columns).violation.what; };
   EXPECT_EQ(why(R"({"values":[1,2]})"), "'values' has 2 numbers, the maze has 3 states");
   EXPECT_EQ(why(R"({"values":[1,"a",3]})"), "'values' holds a string for state 1, not a finite number");
-  EXPECT_EQ(why(R"({"values":[1,2,1e999]})"), "'values' holds 1e999 for state 2, not a finite number");
+  EXPECT_EQ(why(R"({"values":[1,2,1e999]})"), "the epoch report is not JSON");  // no double holds it
   EXPECT_EQ(why(R"({"values":3})"), "'values' is 3, not an array of numbers");
   EXPECT_EQ(why(R"({"record":{"detections":1.5}})"), "the record 'detections' is 1.5, not a whole number from 0 to 2147483647");
   EXPECT_EQ(why(R"({"record":{"detections":-1}})"), "the record 'detections' is -1, not a whole number from 0 to 2147483647");
@@ -180,10 +180,15 @@ TEST(AgentCommand, TheAgentFileAndItsIdentity) {
   EXPECT_EQ(program.identity, "<agent-file> 3");
   const AgentCommand onPath = resolveAgentCommand("sh -c x", "", "--agent-cmd", "--agent-file");
   EXPECT_EQ(std::filesystem::path(onPath.file).filename(), "sh");
-  EXPECT_TRUE(test::startsWith(test::inputErrorOf([&] { resolveAgentCommand(dir.path() + "/none", "", "--agent-cmd", "--agent-file"); }),
-                               "--agent-cmd " + dir.path() + "/none: no such file"));
+  EXPECT_EQ(onPath.identity, "<agent-file> -c x");
+  // An interpreter by its path or with a version is still one.
+  const AgentCommand versioned = resolveAgentCommand("/usr/bin/python3.11 " + file, "", "--agent-cmd", "--agent-file");
+  EXPECT_EQ(versioned.file, file);
+  EXPECT_EQ(versioned.identity, "python3.11 <agent-file>");
+  EXPECT_EQ(test::inputErrorOf([&] { resolveAgentCommand(dir.path() + "/none", "", "--agent-cmd", "--agent-file"); }),
+            "--agent-cmd " + dir.path() + "/none: no such program '" + dir.path() + "/none'");
   EXPECT_EQ(test::inputErrorOf([] { resolveAgentCommand("no-such-program-here", "", "--agent-cmd", "--agent-file"); }),
-            "--agent-cmd no-such-program-here: 'no-such-program-here' is not a program on PATH, and no word names a file");
+            "--agent-cmd no-such-program-here: no such program 'no-such-program-here' on PATH");
 }
 
 }  // namespace

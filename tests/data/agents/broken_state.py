@@ -1,5 +1,6 @@
-"""examples/agents/boltzmann_q.py fed every state shifted by one, as a protocol that numbered
-states wrong would feed it (tests/agent/agreement_test.cpp: the agreement test must reject it).
+"""examples/agents/boltzmann_q.py fed each step's state one step late (the state before the
+action instead of after it), as a protocol that sent the observation before applying the move
+would feed it (tests/agent/agreement_test.cpp: the agreement test must reject it).
 Usage: broken_state.py EXAMPLES_DIR"""
 import sys
 
@@ -7,14 +8,22 @@ sys.path.insert(0, sys.argv[1])
 import boltzmann_q  # noqa: E402
 
 
-class ShiftedStates(boltzmann_q.BoltzmannQ):
-    def choose(self, state):
-        return super().choose((state + 1) % self.states)
+class LateStates(boltzmann_q.BoltzmannQ):
+    previous = 0
+    pending = None
 
     def learn(self, reward, next_state, terminated):
-        super().learn(reward, (next_state + 1) % self.states, terminated)
+        self.pending, self.previous = self.previous, next_state
+        super().learn(reward, self.pending, terminated)
+
+    def choose(self, state):
+        if self.pending is None:  # reset: the epoch's first state is right
+            self.previous = state
+        else:
+            state, self.pending = self.pending, None
+        return super().choose(state)
 
 
 if __name__ == "__main__":
-    agent = ShiftedStates(boltzmann_q.options([]))
+    agent = LateStates(boltzmann_q.options([]))
     sys.exit(boltzmann_q.serve(agent, sys.stdin, sys.stdout.write, sys.stdout.flush))

@@ -6,12 +6,18 @@
 //                                  overhead_ns is the pipe's cost a step, measured side by side
 //   agent/pipe/random_agent.py     examples/agents/random_agent.py
 //   agent/pipe/boltzmann_q.py      examples/agents/boltzmann_q.py, S1 as the paper runs it
+//   agent/floor/round_trip         one byte to a forked process and back over the same kind of
+//                                  socket pair, nothing else: what any protocol costs at least
+//   agent/floor/syscall            one system call (getppid): the machine's price of a kernel entry
 // items_per_second = environment steps. The uniform agents play S1 cut to 20 epochs (most are
 // capped at 5,000 steps: 100,000 steps a seed of the same kind throughout).
 #include "agent_bench.hpp"
 
 #include <benchmark/benchmark.h>
 
+#include <sys/socket.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -135,9 +141,40 @@ void overhead(benchmark::State& state) {
   state.SetItemsProcessed(2 * steps);
 }
 
+// A forked child echoes each byte back; per iteration one byte each way.
+void roundTrip(benchmark::State& state) {
+  int there[2], back[2];
+  if (socketpair(AF_UNIX, SOCK_STREAM, 0, there) != 0 || socketpair(AF_UNIX, SOCK_STREAM, 0, back) != 0) {
+    state.SkipWithError("socketpair failed");
+    return;
+  }
+  const pid_t child = fork();
+  if (child == 0) {
+    char c;
+    while (read(there[1], &c, 1) == 1 && write(back[1], &c, 1) == 1) {
+    }
+    _exit(0);
+  }
+  ::close(there[1]);
+  ::close(back[1]);
+  char c = 'x';
+  for (auto _ : state) {
+    if (write(there[0], &c, 1) != 1 || read(back[0], &c, 1) != 1) state.SkipWithError("the echo failed");
+  }
+  ::close(there[0]);
+  ::close(back[0]);
+  waitpid(child, nullptr, 0);
+}
+
+void syscallFloor(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(syscall(SYS_getppid));
+}
+
 }  // namespace
 
 void registerAgentBenchmarks() {
+  benchmark::RegisterBenchmark("agent/floor/syscall", syscallFloor);
+  benchmark::RegisterBenchmark("agent/floor/round_trip", roundTrip)->UseRealTime();
   const std::string examples = TWOFACETS_EXAMPLES_DIR;
   benchmark::RegisterBenchmark("agent/in_process/uniform", inProcess)->UseRealTime()->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("agent/pipe/echo", [](benchmark::State& st) { piped(st, TWOFACETS_ECHO_AGENT, "echo", kUniformSets); })

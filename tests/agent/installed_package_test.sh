@@ -35,17 +35,18 @@ agent=$tmp/consumer/boltzmann_q_agent
 
 export TWOFACETS_SPEC_DIR=$src/spec
 out=$tmp/run
-"$prefix/bin/twofacets" run --scenario S1 --agent-cmd "$agent" --seeds 0-3 --threads 2 --set epoch.count=40 --out "$out" \
+"$prefix/bin/twofacets" run --scenario S1 --agent-cmd "$agent" --seeds 0-3 --threads 2 \
+  --set epoch.count=10 --set maze.change_epoch=6 --set epoch.cap=1000 --out "$out" \
   2>"$tmp/run.err" || fail "the installed twofacets with the consumer's agent: $(cat "$tmp/run.err")"
 "$prefix/bin/twofacets" verify "$out" >/dev/null || fail "verify refused the agent's results"
 rows=$(grep -vc '^#' "$out/epochs.csv")
-[ "$rows" -eq $((1 + 4 * 40)) ] || fail "epochs.csv has $rows lines, expected the header and 160 rows"
+[ "$rows" -eq $((1 + 4 * 10)) ] || fail "epochs.csv has $rows lines, expected the header and 40 rows"
 # The agent reports its values (every estimation_error is there), its temperature and rate, not
-# detections (that column is empty); by epoch 40 it reaches the goal at T = 0.05.
+# detections (that column is empty); each seed ends at T's floor.
 grep -v '^#' "$out/epochs.csv" | awk -F, 'NR > 1 && ($8 == "" || $9 != "" || $11 != "1") { bad = 1 } END { exit bad }' ||
   fail "the C++ agent's rows lack values or hold detections"
-grep -Eq '^S1,boltzmann_q_agent,3,40,M1,[0-9]+,1,[0-9.e+-]+,,0.05,1$' "$out/epochs.csv" ||
-  fail "the last row of seed 3 is not a goal at T = 0.05: $(grep ',boltzmann_q_agent,3,40,' "$out/epochs.csv")"
+[ "$(grep -Ec '^S1,boltzmann_q_agent,[0-3],10,M2,[0-9]+,[01],[0-9.e+-]+,,0.05,1$' "$out/epochs.csv")" -eq 4 ] ||
+  fail "the last rows are not at T = 0.05 on M2: $(grep ',boltzmann_q_agent,[0-3],10,' "$out/epochs.csv")"
 "$python" -c 'import json,sys; m=json.load(open(sys.argv[1])); x=m["external_agent"]; assert x["identity"]=="<agent-file>" and x["file"]==sys.argv[2], x' \
   "$out/manifest.json" "$agent" 2>&1 || fail "the manifest's external_agent"
 

@@ -5,12 +5,13 @@
 //   agent/overhead/echo            both alternately, seed by seed, in one benchmark: the counter
 //                                  overhead_ns is the pipe's cost a step, measured side by side
 //   agent/pipe/random_agent.py     examples/agents/random_agent.py
-//   agent/pipe/boltzmann_q.py      examples/agents/boltzmann_q.py, S1 as the paper runs it
+//   agent/pipe/boltzmann_q.py      examples/agents/boltzmann_q.py on the same 20 epochs of S1
 //   agent/floor/round_trip         one byte to a forked process and back over the same kind of
 //                                  socket pair, nothing else: what any protocol costs at least
 //   agent/floor/syscall            one system call (getppid): the machine's price of a kernel entry
-// items_per_second = environment steps. The uniform agents play S1 cut to 20 epochs (most are
-// capped at 5,000 steps: 100,000 steps a seed of the same kind throughout).
+// items_per_second = environment steps. Every agent plays S1 cut to 20 epochs (the maze changing
+// at epoch 11); a uniform agent takes about 600 steps an epoch there, the Boltzmann learner
+// 3,500 (it caps most of them). The floors say what the machine charges for any protocol.
 #include "agent_bench.hpp"
 
 #include <benchmark/benchmark.h>
@@ -82,10 +83,10 @@ Rng streamOf(const AgentSetup& s, std::uint64_t seed) {
   return makeStream(s.run.config.rootSeed, "S1", s.run.config.agent.name, seed);
 }
 
-const std::vector<std::string> kUniformSets{"epoch.count=20", "maze.change_epoch=11"};
+const std::vector<std::string> kShortS1{"epoch.count=20", "maze.change_epoch=11"};
 
 void inProcess(benchmark::State& state) {
-  const auto s = setup(TWOFACETS_ECHO_AGENT, "echo", kUniformSets);
+  const auto s = setup(TWOFACETS_ECHO_AGENT, "echo", kShortS1);
   agent::UniformPolicy policy;
   policy.hello(agent::helloFor(s->task));
   std::int64_t steps = 0;
@@ -110,7 +111,7 @@ void piped(benchmark::State& state, const std::string& command, const std::strin
 // The same seeds in process and through the pipe, alternately, each timed on its own: the
 // difference a step is the protocol's whole cost (two messages, two parses, the round trip).
 void overhead(benchmark::State& state) {
-  const auto s = setup(TWOFACETS_ECHO_AGENT, "echo", kUniformSets);
+  const auto s = setup(TWOFACETS_ECHO_AGENT, "echo", kShortS1);
   agent::UniformPolicy local;
   local.hello(agent::helloFor(s->task));
   const BenchLog log("overhead");
@@ -177,19 +178,19 @@ void registerAgentBenchmarks() {
   benchmark::RegisterBenchmark("agent/floor/round_trip", roundTrip)->UseRealTime();
   const std::string examples = TWOFACETS_EXAMPLES_DIR;
   benchmark::RegisterBenchmark("agent/in_process/uniform", inProcess)->UseRealTime()->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("agent/pipe/echo", [](benchmark::State& st) { piped(st, TWOFACETS_ECHO_AGENT, "echo", kUniformSets); })
+  benchmark::RegisterBenchmark("agent/pipe/echo", [](benchmark::State& st) { piped(st, TWOFACETS_ECHO_AGENT, "echo", kShortS1); })
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("agent/overhead/echo", overhead)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
   benchmark::RegisterBenchmark("agent/pipe/random_agent.py",
                                [examples](benchmark::State& st) {
-                                 piped(st, "python3 " + examples + "/random_agent.py", "random_agent", {"epoch.count=2", "maze.change_epoch=2"});
+                                 piped(st, "python3 " + examples + "/random_agent.py", "random_agent", kShortS1);
                                })
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("agent/pipe/boltzmann_q.py",
                                [examples](benchmark::State& st) {
-                                 piped(st, "python3 " + examples + "/boltzmann_q.py", "boltzmann_q", {});
+                                 piped(st, "python3 " + examples + "/boltzmann_q.py", "boltzmann_q", kShortS1);
                                })
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond);

@@ -65,23 +65,25 @@ std::string helloLine(const Hello& h) {
   return j.dump();
 }
 
-std::string startLine(std::uint64_t seed, std::uint64_t agentSeed) {
-  std::string out = R"({"type":"start","seed":)";
-  appendNumber(out, seed);
-  out += R"(,"agent_seed":)";
-  appendNumber(out, agentSeed);
+namespace {
+// {"type":"<type>","<a>":x,"<b>":y}: the suite's messages of two whole numbers.
+template <class T>
+std::string twoNumbers(std::string_view type, std::string_view a, T x, std::string_view b, T y) {
+  std::string out = R"({"type":")";
+  out.append(type).append(R"(",")").append(a).append("\":");
+  appendNumber(out, x);
+  out.append(",\"").append(b).append("\":");
+  appendNumber(out, y);
   out += '}';
   return out;
+}
+}  // namespace
+
+std::string startLine(std::uint64_t seed, std::uint64_t agentSeed) {
+  return twoNumbers("start", "seed", seed, "agent_seed", agentSeed);
 }
 
-std::string resetLine(int epoch, int state) {
-  std::string out = R"({"type":"reset","epoch":)";
-  appendNumber(out, epoch);
-  out += R"(,"state":)";
-  appendNumber(out, state);
-  out += '}';
-  return out;
-}
+std::string resetLine(int epoch, int state) { return twoNumbers("reset", "epoch", epoch, "state", state); }
 
 std::string byeLine() { return R"({"type":"bye"})"; }
 

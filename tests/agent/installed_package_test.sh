@@ -3,18 +3,12 @@
 # scratch prefix; an outside project (examples/agents/cpp) configured against it with
 # find_package(twofacets) and built; the agent it makes plays S1 through the installed
 # command line, and the rows are read back (verify).
-# Usage: installed_package_test.sh SOURCE_DIR BUILD_DIR PYTHON3
-set -uo pipefail
-src=${1:?usage: installed_package_test.sh SOURCE_DIR BUILD_DIR PYTHON3}
-build=${2:?usage: installed_package_test.sh SOURCE_DIR BUILD_DIR PYTHON3}
-python=${3:?usage: installed_package_test.sh SOURCE_DIR BUILD_DIR PYTHON3}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
+# Usage: installed_package_test.sh TWOFACETS SPEC_DIR SOURCE_DIR BUILD_DIR PYTHON3 (TWOFACETS: this
+# build's command line, which the installed one must be)
+source "$(dirname "$0")/../cli/cli_script_lib.sh"
+src=${3:?usage: installed_package_test.sh TWOFACETS SPEC_DIR SOURCE_DIR BUILD_DIR PYTHON3}
+build=${4:?usage: installed_package_test.sh TWOFACETS SPEC_DIR SOURCE_DIR BUILD_DIR PYTHON3}
+python=${5:?usage: installed_package_test.sh TWOFACETS SPEC_DIR SOURCE_DIR BUILD_DIR PYTHON3}
 prefix=$tmp/prefix
 
 cmake --install "$build" --prefix "$prefix" >"$tmp/install.log" 2>&1 || { cat "$tmp/install.log" >&2; fail "cmake --install"; }
@@ -31,9 +25,9 @@ cmake -S "$src/examples/agents/cpp" -B "$tmp/consumer" -DCMAKE_PREFIX_PATH="$pre
   >"$tmp/configure.log" 2>&1 || { cat "$tmp/configure.log" >&2; fail "configuring the consumer"; }
 cmake --build "$tmp/consumer" -j2 >"$tmp/build.log" 2>&1 || { cat "$tmp/build.log" >&2; fail "building the consumer"; }
 agent=$tmp/consumer/boltzmann_q_agent
-[ -x "$agent" ] || { fail "no agent was built"; exit 1; }
+[ -x "$agent" ] || { fail "no agent was built"; finish; }
+[ "$("$prefix/bin/twofacets" --version)" = "$("$bin" --version)" ] || fail "the installed twofacets is not this build's"
 
-export TWOFACETS_SPEC_DIR=$src/spec
 out=$tmp/run
 "$prefix/bin/twofacets" run --scenario S1 --agent-cmd "$agent" --seeds 0-3 --threads 2 \
   --set epoch.count=10 --set maze.change_epoch=6 --set epoch.cap=1000 --out "$out" \
@@ -50,8 +44,4 @@ grep -v '^#' "$out/epochs.csv" | awk -F, 'NR > 1 && ($8 == "" || $9 != "" || $11
 "$python" -c 'import json,sys; m=json.load(open(sys.argv[1])); x=m["external_agent"]; assert x["identity"]=="<agent-file>" and x["file"]==sys.argv[2], x' \
   "$out/manifest.json" "$agent" 2>&1 || fail "the manifest's external_agent"
 
-if [ "$failures" -ne 0 ]; then
-  echo "installed_package_test.sh: $failures failure(s)" >&2
-  exit 1
-fi
-echo "installed_package_test.sh: all checks passed"
+finish

@@ -7,7 +7,7 @@
 #include "agent/episodes.hpp"
 #include "agent/errors.hpp"
 #include "core/parallel.hpp"
-#include "core/seal.hpp"
+#include "io/seal.hpp"
 #include "run/identity.hpp"
 #include "run/output.hpp"
 #include "run/steps_output.hpp"

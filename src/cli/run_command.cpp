@@ -13,7 +13,7 @@
 #include "core/error.hpp"
 #include "io/seal.hpp"
 #include "run/identity.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 #include "run/output.hpp"
 #include "run/run_folder.hpp"
 #include "run/steps_output.hpp"

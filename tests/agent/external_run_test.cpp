@@ -12,8 +12,8 @@
 
 #include "agent/episodes.hpp"
 #include "agent/uniform_policy.hpp"
-#include "core/files.hpp"
-#include "core/seal.hpp"
+#include "io/files.hpp"
+#include "io/seal.hpp"
 #include "run/identity.hpp"
 #include "run/output.hpp"
 #include "run/results_check.hpp"

@@ -73,8 +73,9 @@ killed() {
   local n=$1
   shift
   # In a subshell that reaps it (not exec'd: a command follows), so that the shell's "Killed"
-  # notice goes where the subshell's stderr goes.
-  (strace -f -o /dev/null -e trace=rename,renameat,renameat2 \
+  # notice goes where the subshell's stderr goes. LeakSanitizer cannot run under ptrace: off for
+  # the traced process in a sanitizer build (the later option wins); ASan and UBSan stay on.
+  (ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 strace -f -o /dev/null -e trace=rename,renameat,renameat2 \
     -e inject=rename,renameat,renameat2:signal=KILL:when="$n" "$bin" "$@"; exit $?) >/dev/null 2>&1
 }
 "$bin" "${RUN[@]}" --out ref/S1/dae 2>/dev/null || fail "the reference run failed"

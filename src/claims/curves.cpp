@@ -1,7 +1,7 @@
 #include "claims/curves.hpp"
 
-#include "core/seal.hpp"
-#include "core/staged_files.hpp"
+#include "io/seal.hpp"
+#include "io/staged_files.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "claims/parallel.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 #include "stats/bootstrap.hpp"
 #include "stats/descriptive.hpp"
 #include "stats/resampled_location.hpp"

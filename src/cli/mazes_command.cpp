@@ -5,7 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
-#include "core/staged_files.hpp"
+#include "io/staged_files.hpp"
 #include "study/robustness.hpp"
 
 namespace twofacets::cli {

@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "run/format.hpp"
+#include "io/number.hpp"
 
 namespace twofacets::game {
 namespace {
@@ -22,7 +22,7 @@ std::string roundsText(const Segment& s) {
 
 }  // namespace
 
-void checkGamePremises(const GameSpec& g, const study::TomlTable& game, const study::TomlTable& opponent) {
+void checkGamePremises(const GameSpec& g, const TomlTable& game, const TomlTable& opponent) {
   const auto& u = g.payoff;
   for (std::size_t a = 0; a < u.size(); ++a) {
     const std::size_t b = 1 - a;
@@ -40,7 +40,7 @@ void checkGamePremises(const GameSpec& g, const study::TomlTable& game, const st
                                        std::to_string(g.segments[i].fromRound) + " changes nothing");
 }
 
-void checkClaimPremises(const GameClaim& c, const GameSpec& g, const study::TomlTable& claim) {
+void checkClaimPremises(const GameClaim& c, const GameSpec& g, const TomlTable& claim) {
   if (c.metric == GameMetric::Payoff) {
     const Segment& s = g.segmentOf(c.first);
     if (c.last > s.lastRound) {

@@ -5,10 +5,10 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
-#include "core/staged_files.hpp"
+#include "io/files.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
+#include "io/staged_files.hpp"
 #include "claims/steps_table.hpp"
 #include "run/chunks.hpp"
 #include "run/results_check.hpp"

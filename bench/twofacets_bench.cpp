@@ -284,7 +284,7 @@ void registerAll() {
           ->MinTime(1.0);
   // The same presets with T starting at (and every detection resetting it to) the floor: no
   // step is in a temperature decay, so the gap to the preset is what the decay phases cost
-  // (docs/performance.md, session 5). The runs differ from the presets' (more detections).
+  // (docs/performance.md, "What is left"). The runs differ from the presets' (more detections).
   for (const char* sc : {"S1", "S2"})
     for (const char* agent : {"q_tmin0.05", "rbe", "dae", "rbdae"}) {
       const std::vector<std::string> sets{"temperature.t0=" + shortest(loaded(sc, agent).config.agent.temperature.floor)};

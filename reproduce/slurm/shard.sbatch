@@ -4,7 +4,7 @@
 # COMMAND is `sweep` or a study command (sensitivity, robustness, mechanism, ...). N is given,
 # not read from $SLURM_ARRAY_TASK_COUNT, so that resubmitting some indices (--array=3,7) still
 # runs shard 3 of N. The task's threads are its CPUs unless ARGS sets --threads. Each task is
-# resumable (reproduce/README.md, spec/algorithms.md O8, O11): killed by the scheduler, it
+# resumable (docs/slurm.md, spec/algorithms.md O8, O11): killed by the scheduler, it
 # loses only the chunk or point it was computing; rerun, it checks what is there and goes on.
 #SBATCH --job-name=twofacets-shard
 #SBATCH --output=%x-%A_%a.out

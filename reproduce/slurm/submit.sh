@@ -6,7 +6,7 @@
 #                   sweep --plan reproduce/figures.toml --out results
 #                   sensitivity --plan reproduce/sensitivity.toml --figures reproduce/figures.toml \
 #                     --claims spec/claims.toml --out results/sensitivity
-#   --shards N         array tasks, 1-4000000 (default 8); resubmit with the same N (README.md, "Running on a cluster")
+#   --shards N         array tasks, 1-4000000 (default 8); resubmit with the same N (docs/slurm.md)
 #   --cpus C           CPUs per task, 1-1024, the --threads of each task unless ARGS sets it (default 2)
 #   --time T           time limit of each task (sbatch --time: M, M:S, H:M:S, D-H, D-H:M, D-H:M:S; default: the partition's)
 #   --logs DIR         log folder (default slurm-logs); names carry the job and task ids:

@@ -251,7 +251,7 @@ class BoltzmannMemo {
     // A changing T (DAE after a detection): the row is needed once; the screened choice
     // (boltzmann_screen.hpp) gives the literal action without its exps, and the entry is
     // computed in full when the state is next chosen at the same T. Inline: these are half of
-    // DAE's steps, and a call spills the loop's registers (docs/performance.md, session 5).
+    // DAE's steps, and a call spills the loop's registers (measured: docs/performance.md, "What is left").
     if (!sameBits(e.t, t)) [[unlikely]] {
       const int a = screenedBoltzmann<ScreenPick::Computed>(q, t, uniform);
       if (a >= 0) [[likely]] {

@@ -129,7 +129,7 @@ class ScreenScaleOf {
 }
 
 // How screenChoose turns the accepted comparison into an action (chosen by measurement,
-// docs/performance.md, session 4).
+// docs/performance.md, "The design").
 enum class ScreenPick {
   // Branches: a predicted branch lets the next step start before this step's weights are done.
   // For rows screened on the chain whose choice usually goes one way (a state's first visit of

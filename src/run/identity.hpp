@@ -12,7 +12,7 @@ namespace twofacets {
 // scenario parameter (key=value, as the manifest's values are formatted), the maze parameters
 // as the maze's stem and the SHA-256 of its file. Not in it, because the rows do not depend on
 // them: the thread count, the seed range (each row names its seed), the command line, the code
-// version (recorded in the manifest, not compared; reproduce/README.md) and where the spec
+// version (recorded in the manifest, not compared; docs/sweep.md) and where the spec
 // folder or the maze files are.
 std::string runParamsSha256(const RunConfig& config);
 

@@ -6,7 +6,7 @@
 //
 // A run is an object that advances one step at a time: what changes every step is a StepState
 // the caller keeps as a local, the tables and what changes once an epoch are members, and the
-// epoch's end is a separate function out of the step's line (docs/performance.md, session 4).
+// epoch's end is a separate function out of the step's line (docs/performance.md, "The design").
 #include <array>
 #include <cmath>
 #include <cstring>

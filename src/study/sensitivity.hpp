@@ -1,7 +1,7 @@
 #pragma once
 // Item 6 of issue 4: the whole claims family under the defaults, under each alternative reading
 // of the ambiguity register one at a time, and under the combination of readings that
-// reproduces the most claims (a post hoc, exploratory search: reproduce/README.md).
+// reproduces the most claims (a post hoc, exploratory search: docs/studies/sensitivity.md).
 #include <string>
 #include <vector>
 

@@ -114,7 +114,12 @@ int fuzzClaims(const std::uint8_t* data, std::size_t size) {
     require(c.agents.size() == (c.kind == Kind::compare ? 2u : 1u), "agents do not fit the kind");
     require(c.minEffect >= 0 && std::isfinite(c.minEffect) && std::isfinite(c.threshold),
             "min_effect or threshold");
-    require(claims::isTwoSample(c.test) == (c.kind == Kind::compare), "a test that does not fit the kind");
+    using claims::Test;
+    const bool compareTest = c.test == Test::welch || c.test == Test::pairedT || c.test == Test::rmst;
+    const bool oneSampleTest = c.test == Test::t || c.test == Test::share || c.test == Test::rmst;
+    require(c.kind == Kind::compare ? compareTest : oneSampleTest, "a test that does not fit the kind");
+    require((c.summary == claims::Summary::adaptationEpoch) == (c.estimand == claims::Estimand::rmst),
+            "a censored time without the restricted mean (issue 21)");
   }
   return 0;
 }

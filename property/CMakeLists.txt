@@ -26,3 +26,4 @@ twofacets_add_property(textbook_prop textbook_prop.cpp)
 twofacets_add_property(slip_prop slip_prop.cpp)  # E3 and M3a (issue 15 item 1)
 twofacets_add_property(scale_prop scale_prop.cpp)  # G4-G6 (issue 15 item 3)
 twofacets_add_property(game_prop game_prop.cpp)  # issue 15 item 2: B1 at any action count, W7
+twofacets_add_property(verdict_prop verdict_prop.cpp)  # issue 21: the five-way verdict, Holm, pairing

@@ -16,8 +16,10 @@ target_sources(twofacets_core PRIVATE
   stats/descriptive.cpp stats/t_tests.cpp stats/rank_sum.cpp stats/mann_whitney.cpp stats/wilcoxon.cpp
   stats/holm.cpp stats/bootstrap.cpp stats/clopper_pearson.cpp stats/resampled_location.cpp stats/location_bootstrap.cpp
   claims/claim.cpp claims/claims_file.cpp claims/epochs_table.cpp claims/per_seed.cpp claims/significance.cpp
-  claims/verdict.cpp claims/power.cpp claims/aa.cpp claims/parallel.cpp claims/evaluate.cpp claims/report.cpp
+  claims/verdict.cpp claims/margin_test.cpp claims/claim_model.cpp claims/rule_power.cpp claims/aa.cpp claims/parallel.cpp claims/evaluate.cpp claims/report.cpp
   claims/curves.cpp claims/root_seed.cpp)
+target_sources(twofacets_core PRIVATE stats/kaplan_meier.cpp stats/log_rank.cpp stats/z_test.cpp stats/proportion.cpp
+  stats/improvement.cpp)  # survival, margins, proportions, aggregate views (issue 21)
 target_sources(twofacets_core PRIVATE claims/steps_table.cpp)  # steps.csv read back (issue 14 item 3)
 target_sources(twofacets_core PRIVATE maze/generate.cpp
   study/csv.cpp study/toml_fields.cpp study/register.cpp study/point.cpp study/sensitivity_plan.cpp

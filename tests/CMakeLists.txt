@@ -38,13 +38,15 @@ endforeach()
 # links Armadillo; armadillo_oracle_test.cpp says why).
 twofacets_add_test(stats_test unit
   stats/descriptive_test.cpp stats/t_tests_test.cpp stats/rank_tests_test.cpp stats/holm_test.cpp
-  stats/bootstrap_test.cpp stats/clopper_pearson_test.cpp stats/resampled_location_test.cpp)
+  stats/bootstrap_test.cpp stats/clopper_pearson_test.cpp stats/resampled_location_test.cpp
+  stats/survival_test.cpp stats/proportion_test.cpp stats/margin_tests_test.cpp stats/improvement_test.cpp)
 twofacets_add_test(stats_oracle_test unit stats/armadillo_oracle_test.cpp)
 target_link_libraries(stats_oracle_test PRIVATE twofacets::armadillo)
 # src/claims on the synthetic results of data/claims (sealed at test time: fixture_results.hpp).
 twofacets_add_test(claims_test unit
   claims/claims_file_test.cpp claims/epochs_table_test.cpp claims/per_seed_test.cpp claims/verdict_test.cpp
-  claims/power_aa_test.cpp claims/curves_test.cpp claims/steps_table_test.cpp)
+  claims/margin_test_test.cpp claims/rule_power_test.cpp claims/aa_test.cpp claims/curves_test.cpp
+  claims/steps_table_test.cpp)
 target_link_libraries(claims_test PRIVATE nlohmann_json::nlohmann_json)
 
 # The reproduction (ctest -L reproduce): the chunk partition, shards and checks, the plan

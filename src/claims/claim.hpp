@@ -19,7 +19,24 @@ enum class Metric { steps, estimationError, capped, goals };
 // total: the metric summed over the window (for goals: the goals reached in it).
 enum class Summary { mean, change, adaptationEpoch, total };
 enum class Kind { compare, threshold, within };
-enum class Test { welch, mannWhitney, t, wilcoxon };
+// welch, t, paired_t: the mean; rmst: the restricted mean survival time (z test with its
+// Kaplan-Meier variance); share: a mean share of epochs in [0, 1] (stats/proportion.hpp);
+// mann-whitney and wilcoxon: rank tests, kept for claims built in code before issue 21 and for
+// the previous rule (previous_test), not for a pre-registered estimand.
+enum class Test { welch, mannWhitney, t, wilcoxon, pairedT, rmst, share };
+
+// What a claim's sentence is about, on the per-seed summaries (spec/claims.md, "Estimands"):
+// mean: the mean over units; rmst: the restricted mean of a time censored at a horizon, with the
+// share of units that have the event beside it; share: the mean of per-unit shares of epochs
+// (a bounded proportion); median: the median, the location the rank tests' effect used (legacy
+// only). unstated: a claim built in code without one; resolveStatistic fills it from its test.
+enum class Estimand { unstated, mean, rmst, share, median };
+// none: one sample (threshold); within: two windows of the same run (the per-seed change);
+// independent: two agents on independent streams (two presets, spec/algorithms.md R1);
+// paired: two agents whose runs share streams unit by unit (the game's opponent, W2).
+enum class Pairing { none, within, independent, paired };
+// The unit of replication: the seed, or the maze (a generated triple, the scale study).
+enum class Unit { seed, maze };
 
 // Epochs, or time steps for a claim on steps.csv (metric goals).
 struct EpochWindow {
@@ -49,6 +66,15 @@ struct Claim {
   // beyond min_effect in the claimed direction); absent where it states only a direction.
   std::optional<double> paperEffect;
   Test test = Test::welch;
+  Estimand estimand = Estimand::unstated;
+  Pairing pairing = Pairing::independent;
+  Unit unit = Unit::seed;
+  // estimand = rmst: the horizon tau of the restricted mean; a per-seed value >= tau is censored
+  // there (the adaptation epoch's "never" is the window's end + 1).
+  double horizon = 0.0;
+  // The test of the claim as first registered (2026-12-12), when issue 21 changed it: the
+  // previous rule's verdict is computed with it for the report's table of changed verdicts.
+  std::optional<Test> previousTest;
   // summary = adaptation_epoch only
   int optimalSteps = 0;
   double tolerance = 0.0;
@@ -79,9 +105,21 @@ const char* metricName(Metric m);
 const char* summaryName(Summary s);
 const char* kindName(Kind k);
 const char* testName(Test t);
-// Two-sample tests (welch, mann-whitney) compare agents; t and wilcoxon test one sample.
+const char* estimandName(Estimand e);
+const char* pairingName(Pairing p);
+const char* unitName(Unit u);
+// The claim's first agent against its second (compare), not one sample against a reference.
+inline bool comparesTwo(const Claim& c) { return c.kind == Kind::compare; }
+// Two-sample rank / mean tests of the previous rule (welch, mann-whitney).
 inline bool isTwoSample(Test t) { return t == Test::welch || t == Test::mannWhitney; }
-// The effect's location statistic: the mean for welch and t, the median for the rank tests.
+// The effect's location statistic of the previous rule: the mean for welch and t, the median for
+// the rank tests.
 inline bool effectUsesMedian(Test t) { return t == Test::mannWhitney || t == Test::wilcoxon; }
+
+// A claim built in code (the game, the scale study, a study point's copy) may leave its
+// estimand unstated: it is then its test's (welch, t, paired_t: mean; rmst, and any claim on an
+// adaptation epoch: rmst, horizon = window end + 1 unless set; share: share; the rank tests:
+// median), its pairing its kind's (threshold: none, within: within), unchanged otherwise.
+Claim resolveStatistic(Claim c);
 
 }  // namespace twofacets::claims

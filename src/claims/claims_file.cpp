@@ -120,6 +120,79 @@ bool validId(const std::string& id) {
   });
 }
 
+// The estimand, unit, pairing and test (spec/claims.md, "Estimands"), each checked against the
+// metric, the summary and the kind: a statistic that does not fit its data is refused here.
+void readStatistic(Claim& c, const Table& t) {
+  const std::string estimand = t.choice("estimand", {"mean", "rmst", "share"});
+  c.estimand = estimand == "mean" ? Estimand::mean : estimand == "rmst" ? Estimand::rmst : Estimand::share;
+  const std::string unit = t.choice("unit", {"seed", "maze"});
+  if (unit == "maze")
+    t.fail(t.at("unit"), "unit 'maze' is the scale study's (its runs are pooled per generated maze); the claims of this "
+                         "file are tested over seeds: unit 'seed'");
+  c.unit = Unit::seed;
+  const std::string pairing = t.choice("pairing", {"none", "within", "independent", "paired"});
+  c.pairing = pairing == "none"          ? Pairing::none
+              : pairing == "within"      ? Pairing::within
+              : pairing == "independent" ? Pairing::independent
+                                         : Pairing::paired;
+  const Pairing wanted = c.kind == Kind::threshold ? Pairing::none : c.kind == Kind::within ? Pairing::within : c.pairing;
+  if (c.pairing != wanted || (c.kind == Kind::compare && (c.pairing == Pairing::none || c.pairing == Pairing::within)))
+    t.fail(t.at("pairing"), "kind '" + std::string(kindName(c.kind)) + "' needs pairing " +
+                                (c.kind == Kind::compare ? "'independent' or 'paired'" : "'" + std::string(pairingName(wanted)) + "'") +
+                                " (got '" + pairing + "')");
+  if (c.pairing == Pairing::paired)
+    t.fail(t.at("pairing"), "pairing 'paired' needs runs that share their random streams, and in scenario " + c.scenario +
+                                " the two presets run on streams of their own (spec/algorithms.md R1: one stream per "
+                                "(scenario, agent, seed)), so their seeds are not pairs: pairing 'independent'");
+
+  // The estimand must fit the per-seed summary.
+  if (c.summary == Summary::adaptationEpoch && c.estimand != Estimand::rmst)
+    t.fail(t.at("estimand"), "an adaptation epoch is a time censored at the window's end + 1 (" +
+                                 std::to_string(c.windows[0].last + 1) + " = never): a " + estimand +
+                                 " of censored times is not defined without a horizon; estimand 'rmst' (a restricted "
+                                 "mean up to a horizon, with the share of seeds that adapt)");
+  if (c.estimand == Estimand::rmst && c.summary != Summary::adaptationEpoch)
+    t.fail(t.at("estimand"), "estimand 'rmst' needs a time to an event: summary 'adaptation_epoch'");
+  if (c.metric == Metric::capped && c.estimand != Estimand::share)
+    t.fail(t.at("estimand"), "metric 'capped' is a share of epochs, bounded in [0, 1]: estimand 'share'");
+  if (c.estimand == Estimand::share && (c.metric != Metric::capped || c.summary != Summary::mean))
+    t.fail(t.at("estimand"), "estimand 'share' needs the per-seed share of capped epochs: metric 'capped', summary 'mean'");
+  if (c.estimand == Estimand::rmst) {
+    c.horizon = t.number("horizon");
+    const double first = c.windows[0].first, last = c.windows[0].last;
+    if (!(c.horizon > first && c.horizon <= last + 1))
+      t.fail(t.at("horizon"), "the horizon of an adaptation epoch in epochs " + formatDouble(first) + "-" + formatDouble(last) +
+                                  " must lie in (" + formatDouble(first) + ", " + formatDouble(last + 1) + "]");
+  } else {
+    t.forbid("horizon", "applies to estimand 'rmst' only");
+  }
+  if (c.estimand == Estimand::share && c.kind == Kind::within)
+    t.fail(t.at("kind"), "a change of shares is not a share: estimand 'share' needs kind 'threshold' or 'compare'");
+
+  // The test the estimand and pairing call for.
+  const std::string wantedTest = c.estimand == Estimand::rmst    ? "rmst"
+                                 : c.estimand == Estimand::share ? (c.kind == Kind::compare ? "welch" : "share")
+                                 : c.pairing == Pairing::independent ? "welch"
+                                 : c.pairing == Pairing::paired      ? "paired_t"
+                                                                     : "t";
+  const std::string test = t.text("test");
+  if (test != wantedTest)
+    t.fail(t.at("test"), "estimand '" + estimand + "' with pairing '" + pairing + "' is tested by '" + wantedTest +
+                             "' (got '" + test + "'" +
+                             (test == "mann-whitney" || test == "wilcoxon"
+                                  ? ": a rank test's effect is neither a mean nor a restricted mean; name it in previous_test"
+                                  : "") +
+                             ")");
+  c.test = test == "welch" ? Test::welch : test == "paired_t" ? Test::pairedT : test == "t" ? Test::t
+           : test == "rmst" ? Test::rmst : Test::share;
+  if (t.has("previous_test")) {
+    const std::string old = c.kind == Kind::compare ? t.choice("previous_test", {"welch", "mann-whitney"})
+                                                    : t.choice("previous_test", {"t", "wilcoxon"});
+    c.previousTest = old == "welch" ? Test::welch : old == "mann-whitney" ? Test::mannWhitney : old == "t" ? Test::t
+                                                                                                      : Test::wilcoxon;
+  }
+}
+
 Claim readClaim(const toml::value& v, const std::string& file, std::size_t index) {
   if (!v.is_table()) throw InputError(where(v, file) + ": each claim must be a [[claim]] table");
   std::string context = "claim " + std::to_string(index + 1) + ": ";
@@ -127,7 +200,8 @@ Claim readClaim(const toml::value& v, const std::string& file, std::size_t index
   const Table t(v, file, context,
                 {"id", "family", "figure", "section", "quote", "statement", "scenario", "metric", "summary",
                  "windows", "kind", "agents", "direction", "threshold", "min_effect", "paper_effect", "test",
-                 "test_reason", "optimal_steps", "tolerance", "run_length"});
+                 "test_reason", "optimal_steps", "tolerance", "run_length", "estimand", "unit", "pairing", "horizon",
+                 "previous_test"});
   Claim c;
   c.where = t.location();
   c.id = t.text("id");
@@ -200,11 +274,7 @@ Claim readClaim(const toml::value& v, const std::string& file, std::size_t index
                                        formatDouble(c.minEffect) + ")");
     c.paperEffect = e;
   }
-  if (c.kind == Kind::compare) {
-    c.test = t.choice("test", {"welch", "mann-whitney"}) == "welch" ? Test::welch : Test::mannWhitney;
-  } else {
-    c.test = t.choice("test", {"t", "wilcoxon"}) == "t" ? Test::t : Test::wilcoxon;
-  }
+  readStatistic(c, t);
 
   if (c.summary == Summary::adaptationEpoch) {
     if (c.metric != Metric::steps) t.fail(t.at("metric"), "summary 'adaptation_epoch' needs metric 'steps'");

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "stats/descriptive.hpp"
 #include "stats/holm.hpp"
+#include "stats/improvement.hpp"
 #include "stats/location_bootstrap.hpp"
 
 namespace twofacets::claims {
@@ -102,7 +103,8 @@ std::vector<GroupSummary> claimGroups(const Claim& claim, TableCache& cache) {
       g.seeds = t.seeds;
       g.values = perSeedSummaries(t, claim);
     }
-    const std::size_t minimum = claim.test == Test::wilcoxon || claim.test == Test::mannWhitney ? 1 : 2;
+    const bool onMeans = claim.test == Test::welch || claim.test == Test::t || claim.test == Test::pairedT;
+    const std::size_t minimum = onMeans ? 2 : 1;
     if (g.values.size() < minimum)
       throw InputError(g.file + ": claim " + claim.id + " needs at least " + std::to_string(minimum) + " seeds");
     g.mean = stats::mean(g.values);
@@ -116,62 +118,136 @@ std::vector<GroupSummary> claimGroups(const Claim& claim, TableCache& cache) {
   return groups;
 }
 
-ClaimResult evaluateClaim(const Claim& claim, std::vector<GroupSummary> groups, const Family& family,
+ClaimResult evaluateClaim(const Claim& claimAsGiven, std::vector<GroupSummary> groups, const Family& family,
                           const EvaluateOptions& options) {
   ClaimResult r;
-  r.claim = claim;
+  r.claim = resolveStatistic(claimAsGiven);
+  const Claim& claim = r.claim;
   r.groups = std::move(groups);
   const std::span<const double> a = r.groups[0].values;
   const std::span<const double> b =
       r.groups.size() > 1 ? std::span<const double>(r.groups[1].values) : std::span<const double>();
-  const double reference = claimReference(claim);
-  r.test = runClaimTest(claim.test, claim.direction, a, b, reference);
-  r.effect = claimEffect(claim.test, a, b, reference);
-
-  // The stratified bootstrap of the effect; locationDifferenceReplicates returns exactly what
-  // stats::stratifiedBootstrapReplicates with claimEffectInPlace as the statistic returns (a
-  // unit test checks this), only faster.
-  std::vector<std::vector<double>> strata;
-  for (const auto& g : r.groups) strata.push_back(g.values);
-  Rng bootstrapRng = makeStream(options.rootSeed, "claims", claim.id, 0);
-  auto replicates = stats::locationDifferenceReplicates(
-      strata, effectUsesMedian(claim.test) ? stats::LocationStatistic::median : stats::LocationStatistic::mean,
-      reference, family.bootstrap, bootstrapRng);
-  r.ci = stats::percentileInterval(replicates, family.confidence);
-
-  Rng powerRng = makeStream(options.rootSeed, "claims", claim.id, 1);
-  r.power = analysePower(claim, a, b, family.alpha, options.powerReplicates, powerRng, options.mde);
+  r.evidence = claimEvidence(claim, a, b);
+  r.effect = r.evidence.estimate;
+  const double margin = marginValue(claim);
+  r.pBeyond = marginP(claim, a, b, margin, claim.direction);
+  r.pShort = marginP(claim, a, b, margin, opposite(claim.direction));
+  r.pOpposite = claim.minEffect == 0.0 ? r.pShort : marginP(claim, a, b, 0.0, opposite(claim.direction));
+  if (!r.evidence.estimable) r.reason = r.evidence.reason;
   r.paperEffectStated = claim.paperEffect.has_value();
-  r.paperEffect = claim.paperEffect.value_or(r.power.alternative);
-  r.pAdjusted = r.test.p;
-  r.verdict = decideVerdict(r.pAdjusted, family.alpha, r.ci, claim.minEffect, claim.direction);
+  r.paperEffect = claim.paperEffect.value_or(statedAlternative(claim, a, b));
+
+  if (options.previousRule) {
+    // The previous rule: the claim's first registered test (unchanged ones: the test itself,
+    // where it is one the previous rule had) against zero, the bootstrap of its effect.
+    const Test old = claim.previousTest.value_or(claim.test);
+    if (old == Test::welch || old == Test::mannWhitney || old == Test::t || old == Test::wilcoxon) {
+      PreviousRule& pr = r.previous;
+      pr.computed = true;
+      pr.test = old;
+      const double reference = claimReference(claim);
+      pr.outcome = runClaimTest(old, claim.direction, a, b, reference);
+      pr.effect = claimEffect(old, a, b, reference);
+      std::vector<std::vector<double>> strata;
+      for (const auto& g : r.groups) strata.push_back(g.values);
+      Rng bootstrapRng = makeStream(options.rootSeed, "claims", claim.id, 0);
+      auto replicates = stats::locationDifferenceReplicates(
+          strata, effectUsesMedian(old) ? stats::LocationStatistic::median : stats::LocationStatistic::mean, reference,
+          family.bootstrap, bootstrapRng);
+      pr.ci = stats::percentileInterval(replicates, family.confidence);
+      pr.pAdjusted = pr.outcome.p;
+    }
+  }
+  if (options.aggregates) {
+    AggregateViews& v = r.views;
+    v.computed = true;
+    const std::size_t replicates = std::min<std::size_t>(family.bootstrap, 2000);
+    if (comparesTwo(claim)) {
+      v.probabilityOfImprovement = stats::probabilityOfImprovement(a, b);
+      Rng rng = makeStream(options.rootSeed, "claims", claim.id, 2);
+      v.improvementCi = stats::probabilityOfImprovementInterval(a, b, replicates, family.confidence, rng);
+    }
+    for (std::size_t g = 0; g < r.groups.size(); ++g) {
+      v.iqm.push_back(r.groups[g].iqm);
+      Rng rng = makeStream(options.rootSeed, "claims", claim.id, 3 + g);
+      v.iqmCi.push_back(stats::interquartileMeanInterval(r.groups[g].values, replicates, family.confidence, rng));
+    }
+  }
+  // Unadjusted until the family step.
+  r.adjusted = {r.pBeyond, r.pShort, r.pOpposite};
+  r.pAdjusted = r.pBeyond;
+  r.verdict = decideVerdict(r.adjusted, family.alpha, r.evidence.estimable);
   return r;
 }
 
-void adjustWithinFamilies(std::vector<ClaimResult>& results, const Family& family) {
-  // Holm within each family, in the order of its claims.
+namespace {
+
+// The interval at Holm's levels: the claimed-direction end at levelBeyond, the other end at
+// levelShort.
+stats::BootstrapInterval intervalAtLevels(const ClaimResult& r) {
+  const Claim& c = r.claim;
+  const std::size_t n = r.groups[0].values.size();
+  const double claimed = confidenceBound(c, r.evidence, n, r.levelBeyond, c.direction);
+  const double other = confidenceBound(c, r.evidence, n, r.levelShort, opposite(c.direction));
+  return c.direction == Direction::greater ? stats::BootstrapInterval{claimed, other}
+                                           : stats::BootstrapInterval{other, claimed};
+}
+
+}  // namespace
+
+void adjustWithinFamilies(std::vector<ClaimResult>& results, const Family& family, const EvaluateOptions& options) {
   std::vector<std::string> families;
   for (const auto& r : results)
     if (std::find(families.begin(), families.end(), r.claim.family) == families.end()) families.push_back(r.claim.family);
   for (const auto& name : families) {
     std::vector<std::size_t> members;
-    std::vector<double> p;
+    std::vector<double> beyond, shortOf, opposite, previous;
     for (std::size_t i = 0; i < results.size(); ++i)
       if (results[i].claim.family == name) {
         members.push_back(i);
-        p.push_back(results[i].test.p);
+        beyond.push_back(results[i].pBeyond);
+        shortOf.push_back(results[i].pShort);
+        opposite.push_back(results[i].pOpposite);
+        previous.push_back(results[i].previous.computed ? results[i].previous.outcome.p : 1.0);
       }
-    const auto adjusted = stats::holmAdjust(p);
+    const auto aBeyond = stats::holmAdjust(beyond), aShort = stats::holmAdjust(shortOf),
+               aOpposite = stats::holmAdjust(opposite), aPrevious = stats::holmAdjust(previous);
+    const auto lBeyond = stats::holmLevels(beyond, family.alpha), lShort = stats::holmLevels(shortOf, family.alpha);
+    std::vector<RuleInput> inputs;
     for (std::size_t k = 0; k < members.size(); ++k) {
       auto& r = results[members[k]];
-      r.pAdjusted = adjusted[k];
-      r.verdict = decideVerdict(r.pAdjusted, family.alpha, r.ci, r.claim.minEffect, r.claim.direction);
+      r.adjusted = {aBeyond[k], aShort[k], aOpposite[k]};
+      r.pAdjusted = aBeyond[k];
+      r.levelBeyond = lBeyond[k];
+      r.levelShort = lShort[k];
+      r.ci = intervalAtLevels(r);
+      r.verdict = decideVerdict(r.adjusted, family.alpha, r.evidence.estimable);
+      if (r.previous.computed) {
+        r.previous.pAdjusted = aPrevious[k];
+        r.previous.verdict =
+            decidePreviousVerdict(aPrevious[k], family.alpha, r.previous.ci, r.claim.minEffect, r.claim.direction);
+      }
+      RuleInput in;
+      in.claim = &r.claim;
+      in.a = r.groups[0].values;
+      if (r.groups.size() > 1) in.b = r.groups[1].values;
+      in.estimable = r.evidence.estimable;
+      in.effect = r.paperEffect;
+      inputs.push_back(in);
     }
+    RulePowerOptions po;
+    po.rootSeed = options.rootSeed;
+    po.replicates = options.powerReplicates;
+    po.alpha = family.alpha;
+    po.mde = options.mde;
+    po.threads = options.threads;
+    const auto power = wholeRulePower(inputs, po);
+    for (std::size_t k = 0; k < members.size(); ++k) results[members[k]].power = power[k];
   }
 }
 
 const char* informativeText(const ClaimResult& r) {
-  if (r.verdict == Verdict::reproduced) return "n/a";
+  if (r.verdict == Verdict::reproduced || r.verdict == Verdict::notEstimable) return "n/a";
   if (std::isnan(r.power.mde)) return "not computed";
   const double sign = stats::directionSign(r.claim.direction);
   return sign * r.power.mde < sign * r.paperEffect ? "yes" : "no";
@@ -197,7 +273,7 @@ Evaluation evaluateClaims(const ClaimsFile& file, TableCache& cache, const Evalu
     ev.results[i] = evaluateClaim(file.claims[i], std::move(groups[i]), file.family, options);
   });
 
-  adjustWithinFamilies(ev.results, file.family);
+  adjustWithinFamilies(ev.results, file.family, options);
   return ev;
 }
 

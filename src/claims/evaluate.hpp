@@ -3,6 +3,7 @@
 // effect and stratified bootstrap interval, power, Holm over the family, and the verdicts.
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -11,7 +12,8 @@
 #include "claims/significance.hpp"
 #include "claims/epochs_table.hpp"
 #include "claims/steps_table.hpp"
-#include "claims/power.hpp"
+#include "claims/margin_test.hpp"
+#include "claims/rule_power.hpp"
 #include "claims/verdict.hpp"
 #include "stats/bootstrap.hpp"
 
@@ -48,31 +50,69 @@ struct GroupSummary {
 // file or differing seeds is a one-line InputError.
 std::vector<GroupSummary> claimGroups(const Claim& claim, TableCache& cache);
 
-struct ClaimResult {
-  Claim claim;
-  std::vector<GroupSummary> groups;
-  TestOutcome test;
+// The previous rule's verdict on the same data (before issue 21: the zero-null test of the claim's
+// first registered test, Holm-adjusted, and the 95% stratified bootstrap interval of its effect
+// against min_effect), for the report's table of changed verdicts.
+struct PreviousRule {
+  bool computed = false;
+  Test test = Test::welch;
+  TestOutcome outcome;
   double effect = 0.0;
   stats::BootstrapInterval ci;
   double pAdjusted = 1.0;
-  Verdict verdict = Verdict::inconclusive;
-  PowerAnalysis power;  // at the stated alternative, and the MDE (spec/claims.md)
-  // The paper's effect on the effect's scale: claim.paperEffect, or the stated alternative
-  // where the paper gives only a direction; and whether a claim that is not reproduced is
-  // informative about it (MDE strictly below it in the claimed direction).
-  double paperEffect = 0.0;
-  bool paperEffectStated = false;
+  PreviousVerdict verdict = PreviousVerdict::inconclusive;
 };
 
-// "yes" / "no" for a claim not reproduced or inconclusive ("not computed" without an MDE),
-// "n/a" for a reproduced one.
+// rliable's aggregate views of a claim's per-unit summaries (EvaluateOptions::aggregates).
+struct AggregateViews {
+  bool computed = false;
+  // compare claims: P(first agent's unit > second's) with its stratified bootstrap interval.
+  double probabilityOfImprovement = std::numeric_limits<double>::quiet_NaN();
+  stats::BootstrapInterval improvementCi{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  // per group: the interquartile mean and its percentile bootstrap interval.
+  std::vector<double> iqm;
+  std::vector<stats::BootstrapInterval> iqmCi;
+};
+
+struct ClaimResult {
+  Claim claim;  // resolved (resolveStatistic): its estimand, test and pairing stated
+  std::vector<GroupSummary> groups;
+  Evidence evidence;
+  double effect = 0.0;  // evidence.estimate
+  // The three one-sided tests (verdict.hpp AdjustedTests), unadjusted and Holm-adjusted.
+  double pBeyond = 1.0, pShort = 1.0, pOpposite = 1.0;
+  AdjustedTests adjusted;
+  double pAdjusted = 1.0;  // adjusted.beyond: the margin test's, the claim's p-value
+  // Holm's levels for the beyond and the short tests (stats/holm.hpp holmLevels) and the interval
+  // at them: its claimed-direction end is the one-sided (1 - levelBeyond) bound, the other end
+  // the (1 - levelShort) bound, so the interval clears the margin exactly when the verdict is
+  // reproduced, and lies short of it exactly when the short test rejects.
+  double levelBeyond = 0.05, levelShort = 0.05;
+  stats::BootstrapInterval ci;
+  Verdict verdict = Verdict::inconclusive;
+  std::string reason;  // not_estimable: why (Evidence::reason)
+  RulePower power;     // of the whole rule at the simulated effect, and the MDE (rule_power.hpp)
+  // The effect simulated: claim.paperEffect, or the stated alternative where the paper gives only
+  // a direction.
+  double paperEffect = 0.0;
+  bool paperEffectStated = false;
+  PreviousRule previous;
+  AggregateViews views;
+};
+
+// "yes" / "no" for a claim not reproduced ("not computed" without an MDE), "n/a" for a
+// reproduced or not estimable one.
 const char* informativeText(const ClaimResult& r);
 
 struct EvaluateOptions {
   std::uint64_t rootSeed = 0;
   std::size_t powerReplicates = 2000;
-  bool mde = true;  // false: the power at the stated alternative only (one test per replicate)
+  bool mde = true;  // false: the power at the simulated effect only
   int threads = 1;  // claims run in parallel; every claim has its own streams
+  // The previous rule's verdict (the bootstrap of its effect, the cost the verdicts had before
+  // issue 21), for the report's table of changed verdicts.
+  bool previousRule = true;
+  bool aggregates = false;  // also the aggregate views (probability of improvement, IQM)
 };
 
 struct Evaluation {
@@ -85,18 +125,22 @@ struct Evaluation {
 
 // Holm's adjustment runs within each family of claims (Claim::family), so that a claim of one
 // family never changes another family's adjusted p-values or verdicts.
-// Streams (src/core/rng.hpp makeStream): the bootstrap of claim X uses
-// makeStream(root, "claims", X, 0), its power simulation makeStream(root, "claims", X, 1).
+// Streams (src/core/rng.hpp makeStream) of claim X: the previous rule's bootstrap
+// makeStream(root, "claims", X, 0), the power simulation ..., 1), the probability of
+// improvement's bootstrap ..., 2), the IQM's ..., 3 + group).
 Evaluation evaluateClaims(const ClaimsFile& file, const std::string& resultsDir, const EvaluateOptions& options);
 // The same on tables already in (or still to be read into) `cache`; results_dir is cache.dir().
 Evaluation evaluateClaims(const ClaimsFile& file, TableCache& cache, const EvaluateOptions& options);
 
-// The family step: Holm's adjustment of the unadjusted p-values within each Claim::family (in
-// the results' order) and the verdicts from the adjusted values. evaluateClaims ends with it;
-// a study that builds its claims' groups itself (src/study/scale) calls it the same way.
-void adjustWithinFamilies(std::vector<ClaimResult>& results, const Family& family);
+// The family step, within each Claim::family (in the results' order): Holm's adjustment of each
+// of the three sets of one-sided p-values, the intervals at Holm's levels, the verdicts, the
+// previous rule's Holm and verdicts, and the power of the whole rule. evaluateClaims ends with
+// it; a study that builds its claims' groups itself (the scale study, the game) calls it the
+// same way.
+void adjustWithinFamilies(std::vector<ClaimResult>& results, const Family& family, const EvaluateOptions& options);
 
-// One claim without the family step (pAdjusted = p, verdict from it); used by evaluateClaims.
+// One claim without the family step (unadjusted p-values, verdict from them); used by
+// evaluateClaims.
 ClaimResult evaluateClaim(const Claim& claim, std::vector<GroupSummary> groups, const Family& family,
                           const EvaluateOptions& options);
 

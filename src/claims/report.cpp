@@ -16,6 +16,8 @@ namespace {
 using nlohmann::ordered_json;
 
 std::string number(double v) { return formatDouble(v); }
+// A cell that is empty when there is no number (NaN: not computed).
+std::string cell(double v) { return std::isnan(v) ? std::string() : formatDouble(v); }
 
 // JSON has no NaN or infinity: those become null (with the text kept alongside where it matters).
 ordered_json jnumber(double v) {
@@ -29,6 +31,9 @@ const char* statisticName(Test t) {
     case Test::mannWhitney: return "U of the first agent";
     case Test::t: return "t (one sample)";
     case Test::wilcoxon: return "W+ (sum of positive signed ranks)";
+    case Test::pairedT: return "t (paired)";
+    case Test::rmst: return "z of the RMST";
+    case Test::share: return "t of the mean share, or the exact binomial bound";
   }
   return "?";
 }
@@ -54,10 +59,14 @@ std::string perSeedText(const Claim& c) {
 }
 
 std::string effectDefinition(const Claim& c) {
-  const std::string loc = effectUsesMedian(c.test) ? "median" : "mean";
+  const std::string loc = c.estimand == Estimand::rmst    ? "restricted mean up to " + number(c.horizon) + " (Kaplan-Meier)"
+                          : c.estimand == Estimand::share ? "mean"
+                          : c.estimand == Estimand::median ? "median"
+                                                           : "mean";
   const std::string what = loc + " over seeds of the per-seed " + perSeedText(c);
   switch (c.kind) {
-    case Kind::compare: return what + ", " + c.agents[0] + " minus " + c.agents[1];
+    case Kind::compare:
+      return what + ", " + c.agents[0] + " minus " + c.agents[1] + (c.pairing == Pairing::paired ? " (paired by seed)" : "");
     case Kind::threshold: return what + ", " + c.agents[0] + ", minus the threshold " + number(c.threshold);
     case Kind::within: return what + ", " + c.agents[0];
   }
@@ -73,6 +82,13 @@ const char* testDescription(Test t) {
     case Test::wilcoxon:
       return "Wilcoxon signed-rank, one-sided, normal approximation with tie correction, zeros dropped "
              "(Wilcoxon's method), no continuity correction";
+    case Test::pairedT: return "paired t test on the per-seed differences, one-sided, df = n - 1";
+    case Test::rmst:
+      return "z test of the restricted mean survival time (difference), Kaplan-Meier with censoring at the horizon, "
+             "variance of Klein & Moeschberger eq. 4.5.2, one-sided";
+    case Test::share:
+      return "one-sample t test of the mean per-seed share (the seed is the cluster of its epochs), one-sided; "
+             "a point mass at 0 or 1 decided by the exact binomial bound";
   }
   return "?";
 }
@@ -98,22 +114,38 @@ std::string sidecarPath(const std::string& csvPath) {
 std::string claimsCsv(const Evaluation& ev) {
   std::string out = std::string(kClaimsHeader) + "\n";
   for (const auto& r : ev.results) {
-    out += r.claim.id + "," + csvQuote(r.claim.statement) + "," + verdictName(r.verdict) + ",";
-    out += number(r.test.statistic) + "," + number(r.test.p) + "," + number(r.pAdjusted) + ",";
-    out += number(r.effect) + "," + number(r.ci.low) + "," + number(r.ci.high) + ",";
-    out += std::to_string(r.groups[0].values.size()) + "," + number(r.power.atAlternative.power) + ",";
-    out += number(r.power.alternative) + "," + number(r.power.mde) + "," + number(r.paperEffect) + ",";
-    out += std::string(informativeText(r)) + "," + r.claim.family + "\n";
+    const Claim& c = r.claim;
+    const Evidence& e = r.evidence;
+    const bool rmst = c.estimand == Estimand::rmst;
+    out += c.id + "," + csvQuote(c.statement) + "," + c.family + "," + estimandName(c.estimand) + "," + unitName(c.unit) +
+           "," + pairingName(c.pairing) + "," + testName(c.test) + "," + verdictName(r.verdict) + "," +
+           (r.reason.empty() ? "" : csvQuote(r.reason)) + ",";
+    out += number(r.pBeyond) + "," + number(r.pAdjusted) + "," + number(r.adjusted.shortOf) + "," +
+           number(r.adjusted.opposite) + ",";
+    out += cell(r.effect) + "," + cell(r.ci.low) + "," + cell(r.ci.high) + "," + number(1.0 - r.levelBeyond) + "," +
+           number(1.0 - r.levelShort) + ",";
+    out += std::to_string(r.groups[0].values.size()) + "," + (rmst ? cell(e.eventShareA) : "") + "," +
+           (rmst && comparesTwo(c) ? cell(e.eventShareB) : "") + ",";
+    out += cell(r.power.power) + "," + number(r.paperEffect) + "," + cell(r.power.mde) + "," + number(r.paperEffect) + "," +
+           informativeText(r) + ",";
+    const PreviousRule& p = r.previous;
+    if (p.computed)
+      out += std::string(previousVerdictName(p.verdict)) + "," + testName(p.test) + "," + number(p.pAdjusted) + "," +
+             number(p.effect) + "," + number(p.ci.low) + "," + number(p.ci.high) + "\n";
+    else
+      out += ",,,,,\n";
   }
   return sealCsv(std::move(out), evaluationInputs(ev));
 }
 
 std::string evaluationInputs(const Evaluation& ev) {
   InputsHash h;
-  h.add("format", "twofacets claims v3").add("claims_sha256", ev.file.sha256);
+  h.add("format", "twofacets claims v4").add("claims_sha256", ev.file.sha256);
   for (const auto& family : ev.file.selectedFamilies) h.add("family", family);
   h.add("root_seed", std::to_string(ev.options.rootSeed)).add("power_replicates", std::to_string(ev.options.powerReplicates));
   h.add("mde", ev.options.mde ? "computed" : "not computed");
+  h.add("previous_rule", ev.options.previousRule ? "computed" : "not computed");
+  h.add("aggregates", ev.options.aggregates ? "computed" : "not computed");
   for (const auto& [path, sha] : ev.inputHashes) {
     const bool steps = path.size() >= 9 && path.compare(path.size() - 9, 9, "steps.csv") == 0;
     h.add(steps ? "steps_sha256" : "epochs_sha256", sha);
@@ -138,12 +170,22 @@ std::string claimsJson(const Evaluation& ev) {
                  {"confidence", fam.confidence}};
   if (!ev.file.selectedFamilies.empty()) j["families_evaluated"] = ev.file.selectedFamilies;
   j["power_replicates"] = ev.options.powerReplicates;
+  j["power_rule"] = "the whole verdict rule on simulated families: each claim's model at its effect (the paper's, or "
+                    "the stated alternative), Holm within the family; the MDE moves one claim's effect at a time, the "
+                    "others at theirs, to the smallest effect reproduced in at least " + number(kMdePower) + " of them";
   j["verdict_rule"] =
-      "reproduced: Holm-adjusted p <= alpha and the effect's interval entirely beyond min_effect in the "
-      "claimed direction; not_reproduced: no part of the interval beyond min_effect; inconclusive: otherwise";
+      "three one-sided tests per claim, each set Holm-adjusted within the family: beyond (H1 the effect lies beyond "
+      "the margin in the claimed direction), short (H1 short of the margin), opposite (H1 beyond zero in the opposite "
+      "direction). not_estimable: the data cannot decide (the row says why); reproduced: beyond <= alpha; "
+      "contradicted: opposite <= alpha; below_margin: short <= alpha; inconclusive: none (spec/claims.md)";
+  j["interval_rule"] =
+      "the claimed-direction end is the one-sided bound at 1 - Holm's level of the beyond test, the other end at 1 - "
+      "Holm's level of the short test (stats/holm.hpp holmLevels): the interval clears the margin exactly when the "
+      "verdict is reproduced";
   ordered_json list = ordered_json::array();
   for (const auto& r : ev.results) {
     const Claim& c = r.claim;
+    const Evidence& e = r.evidence;
     ordered_json x;
     x["id"] = c.id;
     x["family"] = c.family;
@@ -163,6 +205,10 @@ std::string claimsJson(const Evaluation& ev) {
     x["direction"] = std::string(directionName(c.direction));
     if (c.kind == Kind::threshold) x["threshold"] = c.threshold;
     x["min_effect"] = c.minEffect;
+    x["estimand"] = estimandName(c.estimand);
+    x["unit"] = unitName(c.unit);
+    x["pairing"] = pairingName(c.pairing);
+    if (c.estimand == Estimand::rmst) x["horizon"] = c.horizon;
     if (c.summary == Summary::adaptationEpoch)
       x["adaptation"] = {{"optimal_steps", c.optimalSteps},
                          {"tolerance", c.tolerance},
@@ -184,52 +230,87 @@ std::string claimsJson(const Evaluation& ev) {
     t["description"] = testDescription(c.test);
     t["test_reason"] = c.testReason;
     t["statistic_name"] = statisticName(c.test);
-    t["statistic"] = jnumber(r.test.statistic);
-    t["statistic_text"] = number(r.test.statistic);
-    if (!std::isnan(r.test.df)) t["df"] = jnumber(r.test.df);
-    if (!std::isnan(r.test.z)) t["z"] = jnumber(r.test.z);
-    if (!std::isnan(r.test.probabilityOfImprovement))
-      t["probability_of_improvement"] = jnumber(r.test.probabilityOfImprovement);
-    t["null"] = c.kind == Kind::compare ? "no difference between the agents"
-                                        : "location equal to " + number(claimReference(c));
-    t["p_value"] = r.test.p;
-    t["p_adjusted"] = r.pAdjusted;
-    x["test"] = t;
-    x["effect"] = {{"definition", effectDefinition(c)},
-                   {"value", jnumber(r.effect)},
-                   {"ci_low", jnumber(r.ci.low)},
-                   {"ci_high", jnumber(r.ci.high)},
-                   {"confidence", fam.confidence},
-                   {"interval", "stratified percentile bootstrap over seeds, each agent's seeds resampled "
-                                "independently, " + std::to_string(fam.bootstrap) + " replicates"},
-                   {"stream", "makeStream(root_seed, \"claims\", \"" + c.id + "\", 0)"}};
+    t["margin"] = marginValue(c);
+    t["p_beyond"] = r.pBeyond;
+    t["p_short"] = r.pShort;
+    t["p_opposite"] = r.pOpposite;
+    t["p_beyond_adjusted"] = r.adjusted.beyond;
+    t["p_short_adjusted"] = r.adjusted.shortOf;
+    t["p_opposite_adjusted"] = r.adjusted.opposite;
+    t["holm_level_beyond"] = r.levelBeyond;
+    t["holm_level_short"] = r.levelShort;
+    x["tests"] = t;
+    ordered_json ef = {{"definition", effectDefinition(c)},
+                       {"value", jnumber(e.estimate)},
+                       {"se", jnumber(e.se)},
+                       {"df", jnumber(e.df)},
+                       {"ci_low", jnumber(r.ci.low)},
+                       {"ci_high", jnumber(r.ci.high)},
+                       {"ci_level_claimed", 1.0 - r.levelBeyond},
+                       {"ci_level_other", 1.0 - r.levelShort}};
+    if (e.exactBound) ef["exact_bound"] = "every seed's share at one bound: the exact binomial bound decides";
+    if (c.estimand == Estimand::rmst) {
+      ef["rmst"] = ordered_json::array({jnumber(e.rmstA)});
+      ef["event_share"] = ordered_json::array({jnumber(e.eventShareA)});
+      if (comparesTwo(c)) {
+        ef["rmst"].push_back(jnumber(e.rmstB));
+        ef["event_share"].push_back(jnumber(e.eventShareB));
+        ef["log_rank_p"] = jnumber(e.logRankP);
+        ef["gehan_p"] = jnumber(e.gehanP);
+        ef["curves_test_note"] =
+            "log-rank and Gehan (Breslow weights) tests of equal curves, one-sided in the claimed direction, no margin: "
+            "reported beside the RMST test, which decides";
+      }
+    }
+    x["effect"] = ef;
     const auto& pw = r.power;
-    x["power"] = {
-        {"value", pw.atAlternative.power},
-        {"rejections", pw.atAlternative.rejections},
-        {"replicates", pw.atAlternative.replicates},
-        {"per_seed_sd", pw.sd},
-        {"alternative", pw.alternative},
-        {"alternative_rule",
-         pw.sd > 0.0 ? "min_effect + " + number(kStandardisedAlternative) + " x per-seed sd, in the claimed direction"
-                     : std::string("min_effect + a negligible excess (per-seed sd 0: every excess gives the same power)")},
-        {"level", "unadjusted alpha = " + number(fam.alpha)},
-        {"definition", "probability that the claim's test against the boundary min_effect = " + number(c.minEffect) +
-                           " rejects at the unadjusted level alpha when the true effect is the alternative, by "
-                           "resampling the centred per-seed summaries (spec/claims.md)"},
-        {"mde", jnumber(pw.mde)},
-        {"mde_text", std::isnan(pw.mde) ? std::string("not computed") : number(pw.mde)},
-        {"mde_tolerance", pw.mdeTolerance},
-        {"mde_definition", "smallest true effect (from 0, signed like the effect) at which that test rejects with "
-                           "probability >= " + number(kMdePower) + ": the " + number(kMdePower) +
-                           " quantile of the replicates' critical effects, same resamples (common random numbers)"},
-        {"tests_run", pw.testsRun},
-        {"stream", "makeStream(root_seed, \"claims\", \"" + c.id + "\", 1)"}};
-    x["paper_effect"] = {{"value", r.paperEffect},
-                         {"source", r.paperEffectStated ? "spec/claims.toml paper_effect (the paper's text)"
-                                                        : "the stated alternative (the paper states only a direction)"},
-                         {"informative", informativeText(r)}};
+    ordered_json power = {{"computed", pw.computed},
+                          {"effect", jnumber(pw.effect)},
+                          {"effect_source", r.paperEffectStated ? "spec/claims.toml paper_effect (the paper's text)"
+                                                                : "the stated alternative (the paper states only a direction)"},
+                          {"value", jnumber(pw.power)},
+                          {"reproduced", pw.reproduced},
+                          {"replicates", pw.replicates},
+                          {"definition", "share of simulated families (the claims' models at their effects, the observed "
+                                         "sizes) in which the whole rule, Holm within the family, calls this claim "
+                                         "reproduced (spec/claims.md)"},
+                          {"mde", jnumber(pw.mde)},
+                          {"mde_text", std::isnan(pw.mde) ? (pw.mdeWhy.empty() ? pw.why : pw.mdeWhy) : number(pw.mde)},
+                          {"mde_tolerance", pw.mdeTolerance},
+                          {"tests_run", pw.testsRun},
+                          {"stream", "makeStream(root_seed, \"claims\", \"" + c.id + "\", 1)"}};
+    if (!pw.why.empty()) power["why_not"] = pw.why;
+    x["power"] = power;
+    x["paper_effect"] = {{"value", r.paperEffect}, {"stated", r.paperEffectStated}, {"informative", informativeText(r)}};
     x["verdict"] = verdictName(r.verdict);
+    if (!r.reason.empty()) x["reason"] = r.reason;
+    if (r.previous.computed) {
+      const PreviousRule& p = r.previous;
+      x["previous_rule"] = {{"test", testName(p.test)},
+                            {"statistic", jnumber(p.outcome.statistic)},
+                            {"p_value", p.outcome.p},
+                            {"p_adjusted", p.pAdjusted},
+                            {"effect", jnumber(p.effect)},
+                            {"ci_low", jnumber(p.ci.low)},
+                            {"ci_high", jnumber(p.ci.high)},
+                            {"interval", "95% stratified percentile bootstrap, " + std::to_string(fam.bootstrap) +
+                                             " replicates, makeStream(root_seed, \"claims\", \"" + c.id + "\", 0)"},
+                            {"verdict", previousVerdictName(p.verdict)}};
+    }
+    if (r.views.computed) {
+      ordered_json v;
+      if (comparesTwo(c))
+        v["probability_of_improvement"] = {{"value", jnumber(r.views.probabilityOfImprovement)},
+                                           {"ci_low", jnumber(r.views.improvementCi.low)},
+                                           {"ci_high", jnumber(r.views.improvementCi.high)}};
+      ordered_json iqm = ordered_json::array();
+      for (std::size_t g = 0; g < r.views.iqm.size(); ++g)
+        iqm.push_back({{"value", jnumber(r.views.iqm[g])},
+                       {"ci_low", jnumber(r.views.iqmCi[g].low)},
+                       {"ci_high", jnumber(r.views.iqmCi[g].high)}});
+      v["iqm"] = iqm;
+      x["aggregate_views"] = v;
+    }
     list.push_back(x);
   }
   j["claims"] = list;
@@ -241,10 +322,12 @@ std::string aaCsv(const std::vector<AaRow>& rows, double alpha, const std::strin
   std::string out = std::string(kAaHeader) + "\n";
   for (const auto& r : rows) {
     const auto& o = r.outcome;
-    out += r.claim->id + "," + r.agent + "," + testName(r.claim->test) + "," + std::string(directionName(r.claim->direction)) + ",";
+    const Claim c = resolveStatistic(*r.claim);
+    out += c.id + "," + r.agent + "," + estimandName(c.estimand) + "," + testName(aaForm(c).test) + "," +
+           std::string(directionName(c.direction)) + "," + number(o.boundary) + ",";
     out += std::to_string(o.nPerHalf) + "," + std::to_string(o.repeats) + "," + number(alpha) + ",";
-    out += std::to_string(o.rejections) + "," + number(o.rate) + "," + number(o.se) + "," + number(o.bound) + ",";
-    out += std::string(o.withinBound ? "true" : "false") + "," + number(o.exact.low) + "," + number(o.exact.high) + "\n";
+    out += std::to_string(o.rejections) + "," + std::to_string(o.notEstimable) + "," + number(o.rate) + ",";
+    out += number(o.exact.low) + "," + number(o.exact.high) + "," + number(o.pExact) + "," + o.flag + "\n";
   }
   return sealCsv(std::move(out), inputs);
 }

@@ -1,5 +1,7 @@
 #include "claims/significance.hpp"
 
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "stats/descriptive.hpp"
@@ -33,6 +35,10 @@ TestOutcome runClaimTest(Test test, Direction direction, std::span<const double>
       o.statistic = r.wPlus, o.p = r.p, o.z = r.z;
       break;
     }
+    case Test::pairedT:
+    case Test::rmst:
+    case Test::share:
+      throw std::logic_error(std::string("runClaimTest runs the previous rule's tests, not ") + testName(test));
   }
   return o;
 }

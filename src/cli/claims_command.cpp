@@ -37,6 +37,7 @@ Action addClaims(CLI::App& app) {
     options.powerReplicates = o->powerReplicates;
     options.threads = in.threads;
     options.mde = !o->noMde;
+    options.aggregates = !o->noMde;  // like the MDE, a view the studies skip
     const auto ev = claims::evaluateClaims(in.claims, o->results, options);
     createParentFolder(o->out, "--out");
     writeFilesTogether( {{o->out, claims::claimsCsv(ev)}, {claims::sidecarPath(o->out), claims::claimsJson(ev)}});

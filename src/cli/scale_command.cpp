@@ -4,7 +4,10 @@
 #include <chrono>
 #include <cstdio>
 
+#include <limits>
+
 #include "claims/claims_file.hpp"
+#include "claims/verdict.hpp"
 #include "cli/commands.hpp"
 #include "cli/common_flags.hpp"
 #include "cli/study_flags.hpp"
@@ -77,20 +80,25 @@ Action addScaleTex(CLI::App& app) {
     int reproduced = 0, notReproduced = 0, inconclusive = 0;
     for (std::size_t r = 0; r < verdicts.rows.size(); ++r) {
       const std::string id = verdicts.text(r, "claim"), verdict = verdicts.text(r, "verdict");
-      reproduced += verdict == "reproduced";
-      notReproduced += verdict == "not_reproduced";
-      inconclusive += verdict != "reproduced" && verdict != "not_reproduced";
-      const std::string effect = tex::number(verdicts.number(r, "effect")) + " [" +
-                                 tex::number(verdicts.number(r, "ci_low")) + ", " +
-                                 tex::number(verdicts.number(r, "ci_high")) + "]";
+      const std::string three = claims::threeWayClass(verdict);
+      reproduced += three == "reproduced";
+      notReproduced += three == "not_reproduced";
+      inconclusive += three != "reproduced" && three != "not_reproduced";
+      // Blank cells (not computed: a claim that is not estimable) print as "--".
+      auto opt = [&](const char* column) {
+        return verdicts.text(r, column).empty() ? std::numeric_limits<double>::quiet_NaN() : verdicts.number(r, column);
+      };
+      const std::string effect = tex::number(opt("effect")) + " [" +
+                                 tex::number(opt("ci_low")) + ", " +
+                                 tex::number(opt("ci_high")) + "]";
       defs += tex::define("scale", id + "-verdict", tex::verdictWords(verdict));
       defs += tex::define("scale", id + "-effect", effect);
       defs += tex::define("scale", id + "-p", tex::pValue(verdicts.number(r, "p_adjusted")));
-      defs += tex::define("scale", id + "-power", tex::number(verdicts.number(r, "power"), 2));
-      defs += tex::define("scale", id + "-mde", tex::number(verdicts.number(r, "mde")));
+      defs += tex::define("scale", id + "-power", tex::number(opt("power"), 2));
+      defs += tex::define("scale", id + "-mde", tex::number(opt("mde")));
       table += tex::escape(id) + " & " + tex::escape(verdicts.text(r, "statement")) + " & \\tfverdict{" + verdict + "}{" +
                tex::verdictWords(verdict) + "} & " + effect + " & " + tex::pValue(verdicts.number(r, "p_adjusted")) +
-               " & " + tex::number(verdicts.number(r, "power"), 2) + " & " + tex::number(verdicts.number(r, "mde")) +
+               " & " + tex::number(opt("power"), 2) + " & " + tex::number(opt("mde")) +
                " & " + verdicts.text(r, "n_seeds") + " \\\\\n";
     }
     defs += tex::define("scale", "claims", std::to_string(verdicts.rows.size()));

@@ -269,15 +269,8 @@ claims::Evaluation evaluateGameClaims(const GamePlan& plan, const std::vector<Ag
     }
     ev.results[k] = claims::evaluateClaim(c.claim, std::move(groups), plan.claims.family, ev.options);
   });
-  // Holm within the game's family (every claim of the file is of it).
-  std::vector<double> p;
-  for (const auto& r : ev.results) p.push_back(r.test.p);
-  const auto adjusted = stats::holmAdjust(p);
-  for (std::size_t k = 0; k < ev.results.size(); ++k) {
-    auto& r = ev.results[k];
-    r.pAdjusted = adjusted[k];
-    r.verdict = claims::decideVerdict(r.pAdjusted, plan.claims.family.alpha, r.ci, r.claim.minEffect, r.claim.direction);
-  }
+  // Holm within the game's family (every claim of the file is of it), the verdicts, the power.
+  claims::adjustWithinFamilies(ev.results, plan.claims.family, ev.options);
   return ev;
 }
 

@@ -1,9 +1,11 @@
 #include "game/tex.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
+#include "claims/report.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/json_seal.hpp"
@@ -129,27 +131,38 @@ std::map<std::string, std::string> gameTexFiles(const GamePlan& plan, const std:
 
     // The claims: verdict, effect and interval, adjusted p, power, MDE; and the table's rows.
     const auto claimRows = study::parseCsv(claimsBody, resultsDir + "/claims.csv");
+    // By column name (claims::kClaimsHeader); blank cells (not computed) print as "--".
+    if (claimRows.empty() || study::joinCsvHeader(claimRows[0]) != claims::kClaimsHeader)
+      throw InputError(resultsDir + "/claims.csv:1: not a claims table (expected the header of twofacets claims)");
+    auto col = [&](const char* name) {
+      return static_cast<std::size_t>(std::find(claimRows[0].begin(), claimRows[0].end(), name) - claimRows[0].begin());
+    };
+    const std::size_t cId = col("claim"), cStatement = col("statement"), cVerdict = col("verdict"), cEffect = col("effect"),
+                      cLow = col("ci_low"), cHigh = col("ci_high"), cP = col("p_adjusted"), cPower = col("power"),
+                      cMde = col("mde");
     std::string table;
     for (std::size_t i = 1; i < claimRows.size(); ++i) {
       const auto& r = claimRows[i];
-      if (r.size() != 16) throw InputError(resultsDir + "/claims.csv:" + std::to_string(i + 1) + ": expected 16 fields");
+      if (r.size() != claimRows[0].size())
+        throw InputError(resultsDir + "/claims.csv:" + std::to_string(i + 1) + ": expected " +
+                         std::to_string(claimRows[0].size()) + " fields");
       const std::string origin = resultsDir + "/claims.csv:" + std::to_string(i + 1);
-      const std::string& id = r[0];
-      std::string verdict = r[2];
+      auto num = [&](std::size_t k) { return r[k].empty() ? std::numeric_limits<double>::quiet_NaN() : field(r, k, origin); };
+      const std::string& id = r[cId];
+      std::string verdict = r[cVerdict];
       for (char& c : verdict)
         if (c == '_') c = ' ';
       out += define("game", id + "-verdict", verdict);
-      out += define("game", id + "-effect", number(field(r, 6, origin)));
+      out += define("game", id + "-effect", number(num(cEffect)));
       std::string ci = "[";  // appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict) on that
-      ci += number(field(r, 7, origin)) + ", " + number(field(r, 8, origin)) + "]";
+      ci += number(num(cLow)) + ", " + number(num(cHigh)) + "]";
       out += define("game", id + "-ci", ci);
-      out += define("game", id + "-p", tex::pValue(field(r, 5, origin)));
-      out += define("game", id + "-power", number(field(r, 10, origin), 2));
-      out += define("game", id + "-mde", number(field(r, 12, origin)));
-      table += tex::escape(id) + " & " + tex::escape(r[1]) + " & " + number(field(r, 6, origin)) + " [" +
-               number(field(r, 7, origin)) + ", " + number(field(r, 8, origin)) + "] & " + tex::pValue(field(r, 5, origin)) +
-               " & " + number(field(r, 10, origin), 2) + " & " + number(field(r, 12, origin)) + " & " + tex::escape(verdict) +
-               " \\\\\n";
+      out += define("game", id + "-p", tex::pValue(field(r, cP, origin)));
+      out += define("game", id + "-power", number(num(cPower), 2));
+      out += define("game", id + "-mde", number(num(cMde)));
+      table += tex::escape(id) + " & " + tex::escape(r[cStatement]) + " & " + number(num(cEffect)) + " [" +
+               number(num(cLow)) + ", " + number(num(cHigh)) + "] & " + tex::pValue(field(r, cP, origin)) + " & " +
+               number(num(cPower), 2) + " & " + number(num(cMde)) + " & " + tex::escape(verdict) + " \\\\\n";
     }
     std::map<std::string, std::string> files;
     files["game.tex"] = out;

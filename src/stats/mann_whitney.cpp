@@ -31,4 +31,11 @@ MannWhitneyResult mannWhitneyTest(std::span<const double> x, std::span<const dou
   return r;
 }
 
+MannWhitneyResult mannWhitneyTest(std::span<const double> x, std::span<const double> y, double nullDifference,
+                                  Direction direction) {
+  std::vector<double> moved(x.begin(), x.end());
+  for (auto& v : moved) v -= nullDifference;
+  return mannWhitneyTest(moved, y, direction);
+}
+
 }  // namespace twofacets::stats

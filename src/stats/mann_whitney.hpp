@@ -24,5 +24,9 @@ struct MannWhitneyResult {
 // Needs nx, ny >= 1. If every value is tied (sigma = 0) there is no evidence: z = 0, p = 1.
 MannWhitneyResult mannWhitneyTest(std::span<const double> x, std::span<const double> y,
                                   Direction direction);
+// Against a margin under the location-shift model: the test above on x - nullDifference
+// against y, H1 "x exceeds y by more than nullDifference" (greater) or "by less" (less).
+MannWhitneyResult mannWhitneyTest(std::span<const double> x, std::span<const double> y, double nullDifference,
+                                  Direction direction);
 
 }  // namespace twofacets::stats

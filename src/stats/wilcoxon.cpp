@@ -32,4 +32,12 @@ WilcoxonResult wilcoxonSignedRankTest(std::span<const double> x, double mu0, Dir
   return r;
 }
 
+WilcoxonResult pairedWilcoxonTest(std::span<const double> x, std::span<const double> y, double nullDifference,
+                                  Direction direction) {
+  if (x.size() != y.size()) throw std::invalid_argument("the paired signed-rank test needs two samples of one size");
+  std::vector<double> d(x.size());
+  for (std::size_t i = 0; i < d.size(); ++i) d[i] = x[i] - y[i];
+  return wilcoxonSignedRankTest(d, nullDifference, direction);
+}
+
 }  // namespace twofacets::stats

@@ -25,4 +25,9 @@ struct WilcoxonResult {
 // If every difference is zero there is no evidence: z = 0, p = 1. Needs n >= 1.
 WilcoxonResult wilcoxonSignedRankTest(std::span<const double> x, double mu0, Direction direction);
 
+// The paired form: the test above on the per-unit differences d_i = x_i - y_i against
+// nullDifference (x and y paired by position, the same seed; sizes must agree).
+WilcoxonResult pairedWilcoxonTest(std::span<const double> x, std::span<const double> y, double nullDifference,
+                                  Direction direction);
+
 }  // namespace twofacets::stats

@@ -1,5 +1,6 @@
 #include "study/point.hpp"
 
+#include "claims/verdict.hpp"
 #include "core/json_seal.hpp"
 #include "core/seal.hpp"
 #include "core/staged_files.hpp"
@@ -227,7 +228,7 @@ VerdictCounts countVerdicts(const std::vector<ClaimRow>& rows) {
   VerdictCounts c;
   for (const auto& r : rows) {
     if (r.verdict == claims::verdictName(claims::Verdict::reproduced)) ++c.reproduced;
-    else if (r.verdict == claims::verdictName(claims::Verdict::notReproduced)) ++c.notReproduced;
+    else if (claims::threeWayClass(r.verdict) == "not_reproduced") ++c.notReproduced;
     else ++c.inconclusive;
   }
   return c;

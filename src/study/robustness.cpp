@@ -61,15 +61,19 @@ std::string powerCsv(const RobustnessResult& r) {
   std::string text = "claim,triples,power_min,power_mean,power_max,power_paper\n";
   for (std::size_t i = 0; i < r.paper.rows.size(); ++i) {
     double lo = 1, hi = 0, sum = 0;
+    std::size_t computed = 0;  // a blank power: not computed (the claim not estimable on that triple)
     for (const auto& t : r.triples) {
-      const double p = std::stod(t.rows.at(i).power);
+      const std::string& cell = t.rows.at(i).power;
+      if (cell.empty()) continue;
+      const double p = std::stod(cell);
+      ++computed;
       lo = std::min(lo, p);
       hi = std::max(hi, p);
       sum += p;
     }
-    const bool none = r.triples.empty();
+    const bool none = computed == 0;
     text += r.paper.rows[i].claim + "," + std::to_string(r.triples.size()) + "," + formatDouble(none ? 0 : lo) + "," +
-            formatDouble(none ? 0 : sum / static_cast<double>(r.triples.size())) + "," + formatDouble(none ? 0 : hi) +
+            formatDouble(none ? 0 : sum / static_cast<double>(computed)) + "," + formatDouble(none ? 0 : hi) +
             "," + r.paper.rows[i].power + "\n";
   }
   return text;
@@ -129,7 +133,7 @@ std::vector<ClaimShare> claimShares(const std::vector<TripleResult>& triples, do
       const auto& v = t.rows.at(i).verdict;
       ++s.triples;
       if (v == claims::verdictName(claims::Verdict::reproduced)) ++s.reproduced;
-      else if (v == claims::verdictName(claims::Verdict::notReproduced)) ++s.notReproduced;
+      else if (claims::threeWayClass(v) == "not_reproduced") ++s.notReproduced;
       else ++s.inconclusive;
     }
     s.share = static_cast<double>(s.reproduced) / static_cast<double>(s.triples);

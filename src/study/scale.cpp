@@ -322,6 +322,9 @@ ScaleResult runScale(const StudyContext& ctx, const ScalePlan& plan, const Gener
       c.test = sc.test;
       c.tolerance = plan.measures.tolerance;
       c.runLength = sc.measure == ScaleMeasure::readaptEpochs ? plan.measures.runLength : 1;
+      // The runs' times count from the change (1 = its first epoch), a run that never gets there
+      // E - c + 2: the horizon of the restricted mean (issue 21).
+      c.horizon = static_cast<double>(protocol.epochs - protocol.changeEpoch + 2);
       std::vector<claims::GroupSummary> groups;
       for (const auto& agent : sc.agents) {
         claims::GroupSummary g;
@@ -343,7 +346,7 @@ ScaleResult runScale(const StudyContext& ctx, const ScalePlan& plan, const Gener
       file.claims.push_back(c);
       results.push_back(claims::evaluateClaim(c, std::move(groups), family, options));
     }
-  claims::adjustWithinFamilies(results, family);
+  claims::adjustWithinFamilies(results, family, options);
   claims::Evaluation ev;
   ev.file = file;
   ev.resultsDir = out;

@@ -2,17 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
+#include "claims/verdict.hpp"
 #include "core/error.hpp"
 #include "tex/latex.hpp"
 
 namespace twofacets::tex {
 
 std::string verdictWords(const std::string& verdict) {
-  if (verdict == "reproduced" || verdict == "inconclusive") return verdict;
+  if (verdict == "reproduced" || verdict == "inconclusive" || verdict == "contradicted") return verdict;
   if (verdict == "not_reproduced") return "not reproduced";
-  throw InputError(std::string("verdict '") + verdict + "': expected reproduced, not_reproduced or inconclusive");
+  if (verdict == "below_margin") return "below margin";
+  if (verdict == "not_estimable") return "not estimable";
+  throw InputError(std::string("verdict '") + verdict +
+                   "': expected reproduced, below_margin, contradicted, inconclusive, not_estimable or not_reproduced");
 }
 
 namespace {
@@ -86,7 +91,8 @@ ClaimsTex claimsTexFrom(const claims::ClaimsFile& claims, const CsvTable& verdic
     if (!known) throw InputError(verdicts.where(row) + ": claim " + id + " is not in " + claims.path);
   }
   ClaimsTex out;
-  std::map<std::string, int> counts{{"reproduced", 0}, {"not_reproduced", 0}, {"inconclusive", 0}};
+  std::map<std::string, int> counts{{"reproduced", 0},   {"below_margin", 0},  {"contradicted", 0},
+                                    {"inconclusive", 0}, {"not_estimable", 0}, {"not_reproduced", 0}};
   std::size_t seedsMin = 0, seedsMax = 0;
   int informativeCount = 0, uninformativeCount = 0;
   for (const auto& c : claims.claims) {
@@ -96,15 +102,22 @@ ClaimsTex claimsTexFrom(const claims::ClaimsFile& claims, const CsvTable& verdic
     const std::string verdict = verdicts.text(r, "verdict");
     verdictWords(verdict);  // rejects an unknown verdict
     ++counts[verdict];
+    if (claims::threeWayClass(verdict) == "not_reproduced" && verdict != "not_reproduced") ++counts["not_reproduced"];
     const auto seeds = static_cast<std::size_t>(verdicts.number(r, "n_seeds"));
     seedsMin = seedsMin == 0 ? seeds : std::min(seedsMin, seeds);
     seedsMax = std::max(seedsMax, seeds);
-    const std::string effect = number(verdicts.number(r, "effect"));
-    const std::string interval =
-        std::string("[") + number(verdicts.number(r, "ci_low")) + ", " + number(verdicts.number(r, "ci_high")) + "]";
+    auto blankOr = [&](const char* column) {
+      return verdicts.text(r, column).empty() ? std::numeric_limits<double>::quiet_NaN() : verdicts.number(r, column);
+    };
+    const std::string effect = number(blankOr("effect"));
+    const std::string interval = std::string("[") + number(blankOr("ci_low")) + ", " + number(blankOr("ci_high")) + "]";
     const std::string p = pValue(verdicts.number(r, "p_adjusted"));
-    const std::string power = number(verdicts.number(r, "power"), 2);
-    const double mdeValue = verdicts.number(r, "mde");
+    // Blank when not computed (a claim that is not estimable has no power and no MDE).
+    auto optional = [&](const char* column) {
+      return verdicts.text(r, column).empty() ? std::numeric_limits<double>::quiet_NaN() : verdicts.number(r, column);
+    };
+    const std::string power = number(optional("power"), 2);
+    const double mdeValue = optional("mde");
     const std::string mde = std::isinf(mdeValue) ? "none" : number(mdeValue);
     // The paper's effect, marked where the paper gives only a direction and the stated
     // alternative stands in for it (spec/claims.md).
@@ -141,13 +154,14 @@ ClaimsTex claimsTexFrom(const claims::ClaimsFile& claims, const CsvTable& verdic
     int within = 0;
     double worst = 0.0;
     for (std::size_t r = 0; r < aa->rows.size(); ++r) {
-      const bool ok = aa->text(r, "within_bound") == "true";
+      const std::string flag = aa->text(r, "flag");  // ok, liberal, conservative, cannot_reject
+      const bool ok = flag == "ok";
       within += ok ? 1 : 0;
       worst = std::max(worst, aa->number(r, "rejection_rate"));
       out.aa += aa->text(r, "claim") + " & " + escape(aa->text(r, "agent")) + " & " + escape(aa->text(r, "test")) +
                 " & " + aa->text(r, "n_per_half") + " & " + number(aa->number(r, "rejection_rate")) + " [" +
                 number(aa->number(r, "cp_low")) + ", " + number(aa->number(r, "cp_high")) + "] & " +
-                number(aa->number(r, "bound")) + " & " + (ok ? "yes" : "\\textbf{no}") + " \\\\\n";
+                pValue(aa->number(r, "p_exact")) + " & " + (ok ? "ok" : "\\textbf{" + escape(flag) + "}") + " \\\\\n";
     }
     out.defs += define("aa", "claims", std::to_string(aa->rows.size()));
     out.defs += define("aa", "within", std::to_string(within));

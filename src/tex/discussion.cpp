@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "claims/verdict.hpp"
 #include "config/toml_file.hpp"
 #include "core/error.hpp"
 #include "study/toml_fields.hpp"
@@ -31,7 +32,8 @@ std::string mark(const std::map<std::string, std::string>& verdicts, const std::
   const auto it = verdicts.find(claim);
   if (it == verdicts.end()) throw InputError(file + ": no verdict for claim " + claim);
   const std::string& v = it->second;
-  const char* letter = v == "reproduced" ? "R" : v == "not_reproduced" ? "N" : v == "inconclusive" ? "I" : nullptr;
+  const std::string three = claims::threeWayClass(v);  // the five-way verdicts, as the facets count them
+  const char* letter = three == "reproduced" ? "R" : three == "not_reproduced" ? "N" : three == "inconclusive" ? "I" : nullptr;
   if (!letter) throw InputError(file + ": claim " + claim + ": verdict '" + v + "'");
   return "\\tfverdict{" + v + "}{" + letter + "}";
 }

@@ -4,6 +4,7 @@
 #include <map>
 #include <vector>
 
+#include "claims/verdict.hpp"
 #include "core/error.hpp"
 #include "tex/latex.hpp"
 
@@ -12,7 +13,7 @@ namespace {
 
 std::string mark(const std::string& verdict) {
   if (verdict == "reproduced") return "R";
-  if (verdict == "not_reproduced") return "N";
+  if (claims::threeWayClass(verdict) == "not_reproduced") return "N";
   if (verdict == "inconclusive") return "I";
   return escape(verdict);
 }

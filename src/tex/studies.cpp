@@ -1,5 +1,6 @@
 #include "tex/studies.hpp"
 
+#include "claims/verdict.hpp"
 #include "core/error.hpp"
 #include "tex/latex.hpp"
 
@@ -20,7 +21,7 @@ std::string breakable(const std::string& text) {
 int verdictCode(const std::string& verdict, const std::string& where) {
   if (verdict == "reproduced") return 1;
   if (verdict == "inconclusive") return 0;
-  if (verdict == "not_reproduced") return -1;
+  if (claims::threeWayClass(verdict) == "not_reproduced") return -1;
   throw InputError(where + ": verdict '" + verdict + "': expected reproduced, not_reproduced or inconclusive");
 }
 

@@ -9,6 +9,8 @@
 
 #include <unistd.h>
 
+#include "claims/claims_row.hpp"
+
 #include "fixture_results.hpp"
 #include "test_util.hpp"
 

@@ -170,7 +170,8 @@ std::string goalsClaim(const std::string& id, const std::string& summary, const 
          "summary = \"" + summary + "\"\nwindows = " + windows + "\n" + tail;
 }
 
-const std::string kThreshold = "kind = \"threshold\"\nagents = [\"x\"]\ndirection = \"greater\"\nthreshold = 1.0\ntest = \"t\"\n";
+const std::string kStated = "estimand = \"mean\"\nunit = \"seed\"\npairing = \"none\"\n";
+const std::string kThreshold = "kind = \"threshold\"\nagents = [\"x\"]\ndirection = \"greater\"\nthreshold = 1.0\ntest = \"t\"\n" + kStated;
 
 TEST(StepTable, GoalsSummariesOfAHandMadeTable) {
   const auto path = writeSteps(tempDir("goals"), "B", "x", kHeader + regularRows("B", "x", 0, 2, 12), 0, 2, 12);
@@ -203,9 +204,9 @@ TEST(Families, HolmRunsWithinEachFamily) {
   const std::string paper = readFileText(test::dataPath("claims/claims_verdicts.toml"));
   const std::string textbook =
       goalsClaim("T1", "total", "[[1, 30]]",
-                 "kind = \"threshold\"\nagents = [\"x\"]\ndirection = \"greater\"\nthreshold = 9.0\ntest = \"t\"\n") +
+                 "kind = \"threshold\"\nagents = [\"x\"]\ndirection = \"greater\"\nthreshold = 9.0\ntest = \"t\"\n" + kStated) +
       goalsClaim("T2", "total", "[[1, 30]]",
-                 "kind = \"threshold\"\nagents = [\"x\"]\ndirection = \"less\"\nthreshold = 12.0\ntest = \"wilcoxon\"\n");
+                 "kind = \"threshold\"\nagents = [\"x\"]\ndirection = \"less\"\nthreshold = 12.0\ntest = \"t\"\n" + kStated);
   EvaluateOptions o;
   o.rootSeed = 2006;
   o.powerReplicates = 100;
@@ -213,12 +214,12 @@ TEST(Families, HolmRunsWithinEachFamily) {
   const auto both = evaluateClaims(readClaimsFile(writeTemp("both.toml", paper + "\n" + textbook)), dir, o);
   ASSERT_EQ(both.results.size(), alone.results.size() + 2);
   std::vector<double> pooled;
-  for (const auto& r : both.results) pooled.push_back(r.test.p);
+  for (const auto& r : both.results) pooled.push_back(r.pBeyond);
   const auto holmOverAll = stats::holmAdjust(pooled);
   bool poolingWouldChange = false;
   for (std::size_t i = 0; i < alone.results.size(); ++i) {
     EXPECT_EQ(both.results[i].claim.family, kPaperFamily);
-    EXPECT_EQ(both.results[i].test.p, alone.results[i].test.p);
+    EXPECT_EQ(both.results[i].pBeyond, alone.results[i].pBeyond);
     EXPECT_EQ(both.results[i].pAdjusted, alone.results[i].pAdjusted) << both.results[i].claim.id;
     EXPECT_EQ(both.results[i].verdict, alone.results[i].verdict) << both.results[i].claim.id;
     poolingWouldChange = poolingWouldChange || holmOverAll[i] != alone.results[i].pAdjusted;
@@ -228,7 +229,7 @@ TEST(Families, HolmRunsWithinEachFamily) {
   const auto& t1 = both.results[alone.results.size()];
   const auto& t2 = both.results[alone.results.size() + 1];
   EXPECT_EQ(t1.claim.family, kTextbookFamily);
-  const auto pair = stats::holmAdjust(std::vector<double>{t1.test.p, t2.test.p});
+  const auto pair = stats::holmAdjust(std::vector<double>{t1.pBeyond, t2.pBeyond});
   EXPECT_EQ(t1.pAdjusted, pair[0]);
   EXPECT_EQ(t2.pAdjusted, pair[1]);
   // Goals in 1..30 per seed: 30 / (2 + s % 3) = 15, 10, 7, 15, ...: mean 11.1, against 9.
@@ -238,8 +239,8 @@ TEST(Families, HolmRunsWithinEachFamily) {
   EXPECT_EQ(both.inputHashes.at(stepsPath(dir, "B", "x")), sha256File(stepsPath(dir, "B", "x")));
   // claims.csv's family column, and the two families' verdicts in one table.
   const std::string csv = claimsCsv(both);
-  EXPECT_NE(csv.find(",informative,family\n"), std::string::npos);
-  EXPECT_NE(csv.find(",textbook\n"), std::string::npos);
+  EXPECT_NE(csv.find(",statement,family,estimand,"), std::string::npos);
+  EXPECT_NE(csv.find(",textbook,mean,seed,none,t,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\nR,"), std::string::npos);
 
   // onlyFamilies keeps one family, in the file's order, and records it in the inputs.
@@ -284,8 +285,13 @@ TEST(Families, EachClaimsScenarioIsResolvedInTheSpec) {
 // tex claims: the paper's table keeps the paper's rows, the textbook's family has its own.
 TEST(Families, TheReportsTablesSplitByFamily) {
   const std::string header = std::string(kClaimsHeader) + "\n";
-  const std::string paperRow = "C1,\"a, b\",reproduced,1,0.001,0.01,2.5,1,4,10,0.9,1.5,1.2,2,n/a,paper\n";
-  const std::string textbookRow = "T1,\"t\",inconclusive,1,0.2,0.4,0.5,-1,2,10,0.3,0.5,0.7,0.5,no,textbook\n";
+  const std::string paperRow = test::claimsRow({{"claim", "C1"}, {"statement", "\"a, b\""}});
+  const std::string textbookRow = test::claimsRow({{"claim", "T1"},
+                                                   {"statement", "\"t\""},
+                                                   {"verdict", "inconclusive"},
+                                                   {"p_adjusted", "0.4"},
+                                                   {"informative", "no"},
+                                                   {"family", "textbook"}});
   const auto both = tex::csvTableOf(header + paperRow + textbookRow, "claims.csv");
   EXPECT_EQ(tex::familyRows(both, kPaperFamily).rows.size(), 1u);
   ASSERT_EQ(tex::familyRows(both, kTextbookFamily).rows.size(), 1u);
@@ -306,7 +312,8 @@ TEST(Families, TheReportsTablesSplitByFamily) {
   const auto paperOnly = tex::csvTableOf(header + paperRow, "paper.csv");
   EXPECT_NE(tex::textbookTableTex(file, paperOnly).find("were not evaluated"), std::string::npos);
   // A textbook row the claims file does not hold is refused.
-  const auto extra = tex::csvTableOf(header + textbookRow + "T9,\"u\",reproduced,1,0,0,1,1,1,10,1,1,1,1,n/a,textbook\n", "x.csv");
+  const auto extra =
+      tex::csvTableOf(header + textbookRow + test::claimsRow({{"claim", "T9"}, {"family", "textbook"}}), "x.csv");
   EXPECT_NE(inputErrorOf([&] { tex::textbookTableTex(file, extra); }).find("claim T9 is not in"), std::string::npos);
 }
 

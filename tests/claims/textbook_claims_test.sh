@@ -22,12 +22,12 @@ C=$tmp/claims.csv
 "$bin" claims --results "$R" --family textbook --spec "$spec" --out "$C" --power-replicates 200 --threads 2 \
   2>"$tmp/claims.stderr" || { fail "claims --family textbook: $(cat "$tmp/claims.stderr")"; exit 1; }
 [[ -f ${C%.csv}.json ]] || fail "no JSON sidecar"
-[[ $(head -1 "$C") == *",informative,family" ]] || fail "claims header: $(head -1 "$C")"
+[[ $(head -1 "$C") == "claim,statement,family,estimand,"* ]] || fail "claims header: $(head -1 "$C")"
 ids=$(grep -v '^#' "$C" | tail -n +2 | cut -d, -f1 | tr '\n' ' ')
 [[ $ids == "T1 T2 T3 T4 T5 " ]] || fail "rows: '$ids', expected T1-T5"
 
 # column NAME ID: the field of claim ID under the header's NAME (statements are quoted and may
-# hold commas, so fields are counted from the end of the row, where the numbers are).
+# hold commas, so fields are counted from the end of the row; no later field holds a comma).
 column() {
   grep -v '^#' "$C" | awk -F, -v name="$1" -v id="$2" '
     NR == 1 { for (i = 1; i <= NF; ++i) if ($i == name) back = NF - i; next }
@@ -36,7 +36,8 @@ column() {
 for id in T1 T2 T3 T4 T5; do
   [[ $(column family "$id") == textbook ]] || fail "$id: family '$(column family "$id")'"
   [[ $(column n_seeds "$id") == 10 ]] || fail "$id: n_seeds '$(column n_seeds "$id")'"
-  case $(column verdict "$id") in reproduced | not_reproduced | inconclusive) ;; *) fail "$id: verdict '$(column verdict "$id")'" ;; esac
+  case $(column verdict "$id") in reproduced | below_margin | contradicted | inconclusive | not_estimable) ;;
+    *) fail "$id: verdict '$(column verdict "$id")'" ;; esac
   p=$(column p_adjusted "$id")
   awk -v p="$p" 'BEGIN { exit !(p >= 0 && p <= 1) }' || fail "$id: p_adjusted '$p'"
 done

@@ -1,8 +1,10 @@
-// src/claims/verdict.hpp and evaluate.hpp: the three verdicts, on the rule and end to end on the
-// synthetic results in data/results (see data/claims_verdicts.toml).
+// src/claims/verdict.hpp and evaluate.hpp: the five-way verdict from adjusted tests, and the
+// whole evaluation on the synthetic results in data/claims/results (data/claims/claims_verdicts.toml).
 #include "claims/verdict.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "claims/claims_file.hpp"
 #include "claims/evaluate.hpp"
@@ -12,18 +14,28 @@
 namespace twofacets::claims {
 namespace {
 
-TEST(Verdict, RuleInTheClaimedDirection) {
+TEST(Verdict, DecidedByTheAdjustedTestsAlone) {
+  EXPECT_EQ(decideVerdict({0.01, 0.99, 1.0}, 0.05, true), Verdict::reproduced);
+  EXPECT_EQ(decideVerdict({0.2, 0.8, 0.9}, 0.05, true), Verdict::inconclusive);
+  EXPECT_EQ(decideVerdict({0.99, 0.01, 0.3}, 0.05, true), Verdict::belowMargin);   // short of the margin, not below 0
+  EXPECT_EQ(decideVerdict({0.999, 0.001, 0.01}, 0.05, true), Verdict::contradicted);
+  EXPECT_EQ(decideVerdict({0.01, 0.99, 1.0}, 0.05, false), Verdict::notEstimable);  // the data cannot decide
+  EXPECT_EQ(decideVerdict({0.05, 0.95, 1.0}, 0.05, true), Verdict::reproduced);     // at alpha: rejected
+  EXPECT_STREQ(verdictName(Verdict::belowMargin), "below_margin");
+  EXPECT_STREQ(verdictName(Verdict::notEstimable), "not_estimable");
+  EXPECT_EQ(threeWayClass("contradicted"), "not_reproduced");
+  EXPECT_EQ(threeWayClass("below_margin"), "not_reproduced");
+  EXPECT_EQ(threeWayClass("not_estimable"), "inconclusive");
+  EXPECT_EQ(threeWayClass("reproduced"), "reproduced");
+}
+
+TEST(Verdict, ThePreviousRule) {
   using D = Direction;
-  EXPECT_EQ(decideVerdict(0.01, 0.05, {2, 5}, 1, D::greater), Verdict::reproduced);
-  EXPECT_EQ(decideVerdict(0.2, 0.05, {2, 5}, 1, D::greater), Verdict::inconclusive);  // p fails
-  EXPECT_EQ(decideVerdict(0.01, 0.05, {0.5, 5}, 1, D::greater), Verdict::inconclusive);  // straddles
-  EXPECT_EQ(decideVerdict(0.01, 0.05, {0.2, 0.9}, 1, D::greater), Verdict::notReproduced);  // too small
-  EXPECT_EQ(decideVerdict(0.9, 0.05, {-3, -1}, 0, D::greater), Verdict::notReproduced);  // contradicted
-  EXPECT_EQ(decideVerdict(0.9, 0.05, {0, 0}, 0, D::greater), Verdict::notReproduced);  // exactly none
-  // less: the interval must lie below -min_effect.
-  EXPECT_EQ(decideVerdict(0.01, 0.05, {-5, -2}, 1, D::less), Verdict::reproduced);
-  EXPECT_EQ(decideVerdict(0.01, 0.05, {-5, -0.5}, 1, D::less), Verdict::inconclusive);
-  EXPECT_EQ(decideVerdict(0.01, 0.05, {-0.9, 3}, 1, D::less), Verdict::notReproduced);
+  EXPECT_EQ(decidePreviousVerdict(0.01, 0.05, {2, 5}, 1, D::greater), PreviousVerdict::reproduced);
+  EXPECT_EQ(decidePreviousVerdict(0.2, 0.05, {2, 5}, 1, D::greater), PreviousVerdict::inconclusive);
+  EXPECT_EQ(decidePreviousVerdict(0.01, 0.05, {0.2, 0.9}, 1, D::greater), PreviousVerdict::notReproduced);
+  EXPECT_EQ(decidePreviousVerdict(0.01, 0.05, {-5, -2}, 1, D::less), PreviousVerdict::reproduced);
+  EXPECT_EQ(decidePreviousVerdict(0.01, 0.05, {-0.9, 3}, 1, D::less), PreviousVerdict::notReproduced);
 }
 
 Evaluation evaluate(const std::string& claimsFile, int threads = 1) {
@@ -31,34 +43,62 @@ Evaluation evaluate(const std::string& claimsFile, int threads = 1) {
   o.rootSeed = 2006;
   o.powerReplicates = 200;
   o.threads = threads;
+  o.previousRule = true;
+  o.aggregates = true;
   return evaluateClaims(readClaimsFile(test::dataPath(std::string("claims/") + claimsFile)), test::sealedResults(), o);
 }
 
 TEST(Verdict, EachVerdictOnSyntheticResults) {
   const auto ev = evaluate("claims_verdicts.toml");
-  ASSERT_EQ(ev.results.size(), 4u);
+  ASSERT_EQ(ev.results.size(), 5u);
   const auto& r = ev.results[0];  // slow > fast by at least 5: the difference is 41.05
   EXPECT_EQ(r.claim.id, "R");
   EXPECT_EQ(r.verdict, Verdict::reproduced);
   EXPECT_NEAR(r.effect, 41.05, 1e-9);  // 52.5 - 11.45 (per-seed means of four epochs)
-  EXPECT_GT(r.ci.low, 5.0);
+  EXPECT_GT(r.ci.low, 5.0);            // the bound at Holm's level clears the margin
   EXPECT_LT(r.pAdjusted, 1e-10);
   EXPECT_EQ(r.groups[0].values.size(), 20u);
-  // At min_effect + 0.5 s, tested against the boundary 5 with 20 seeds: neither the size nor 1.
-  EXPECT_GT(r.power.atAlternative.power, 0.2);
-  EXPECT_LT(r.power.atAlternative.power, 0.95);
+  EXPECT_TRUE(r.power.computed);
   EXPECT_GT(r.power.mde, 5.0);  // beyond min_effect 5, in its own units
   EXPECT_LT(r.power.mde, r.effect);
-  EXPECT_EQ(ev.results[1].verdict, Verdict::notReproduced);  // fast > slow: contradicted
-  EXPECT_LT(ev.results[1].ci.high, 0.0);
-  EXPECT_NEAR(ev.results[1].test.probabilityOfImprovement, 0.0, 1e-12);
+  EXPECT_EQ(r.previous.verdict, PreviousVerdict::reproduced);
+  const auto& n = ev.results[1];  // fast > slow: the opposite holds
+  EXPECT_EQ(n.verdict, Verdict::contradicted);
+  EXPECT_LT(n.ci.high, 0.0);
+  EXPECT_EQ(n.previous.verdict, PreviousVerdict::notReproduced);
+  EXPECT_NEAR(n.views.probabilityOfImprovement, 0.0, 1e-12);
   EXPECT_EQ(ev.results[2].verdict, Verdict::inconclusive);  // fast vs fast2: no difference
   EXPECT_LT(ev.results[2].ci.low, 0.0);
   EXPECT_GT(ev.results[2].ci.high, 0.0);
-  EXPECT_EQ(ev.results[3].verdict, Verdict::notReproduced);  // significant but below min_effect 100
-  EXPECT_LT(ev.results[3].test.p, 1e-10);
-  // Holm over the family: the adjusted p-values are >= the raw ones.
-  for (const auto& x : ev.results) EXPECT_GE(x.pAdjusted, x.test.p);
+  const auto& s = ev.results[3];  // significant, but short of min_effect 100
+  EXPECT_EQ(s.verdict, Verdict::belowMargin);
+  EXPECT_LT(s.ci.high, 100.0);
+  EXPECT_GT(s.adjusted.opposite, 0.05);
+  const auto& e = ev.results[4];  // no seed of either agent ever reaches a 5-step path
+  EXPECT_EQ(e.verdict, Verdict::notEstimable);
+  EXPECT_NE(e.reason.find("no events"), std::string::npos) << e.reason;
+  EXPECT_FALSE(e.power.computed);
+  EXPECT_TRUE(std::isnan(e.power.mde));
+  EXPECT_EQ(e.evidence.eventShareA, 0.0);
+  // Holm within the family, for each of the three tests.
+  for (const auto& x : ev.results) {
+    EXPECT_GE(x.pAdjusted, x.pBeyond);
+    EXPECT_GE(x.adjusted.shortOf, x.pShort);
+    EXPECT_GE(x.adjusted.opposite, x.pOpposite);
+  }
+}
+
+TEST(Verdict, TheIntervalIsAtTheLevelOfTheDecision) {
+  for (const char* file : {"claims_verdicts.toml", "claims_example.toml"}) {
+    for (const auto& r : evaluate(file).results) {
+      if (std::isnan(r.ci.low)) continue;
+      const double sign = stats::directionSign(r.claim.direction);
+      const double claimedEnd = r.claim.direction == Direction::greater ? r.ci.low : r.ci.high;
+      const double otherEnd = r.claim.direction == Direction::greater ? r.ci.high : r.ci.low;
+      EXPECT_EQ(sign * claimedEnd > r.claim.minEffect, r.verdict == Verdict::reproduced) << r.claim.id;
+      EXPECT_EQ(sign * otherEnd < r.claim.minEffect, r.adjusted.shortOf <= 0.05) << r.claim.id;
+    }
+  }
 }
 
 TEST(Verdict, OutputsDoNotDependOnThreads) {
@@ -73,7 +113,11 @@ TEST(Verdict, CsvQuotesTheStatement) {
   EXPECT_EQ(csvQuote("a \"b\", c"), "\"a \"\"b\"\", c\"");
   const auto csv = claimsCsv(evaluate("claims_verdicts.toml"));
   EXPECT_EQ(csv.substr(0, csv.find('\n')), kClaimsHeader);
-  EXPECT_NE(csv.find("\nR,\"slow takes more steps than fast\",reproduced,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nR,\"slow takes more steps than fast\",paper,mean,seed,independent,welch,reproduced,,"),
+            std::string::npos)
+      << csv;
+  // Not estimable: the reason in the row, power and MDE blank.
+  EXPECT_NE(csv.find("rmst,seed,independent,rmst,not_estimable,\"no events"), std::string::npos) << csv;
   EXPECT_EQ(sidecarPath("out/v.csv"), "out/v.json");
   EXPECT_EQ(sidecarPath("v"), "v.json");
 }

@@ -21,19 +21,30 @@ cp "$plain"/*.toml "$data"/
 [[ -f $tmp/a/verdicts.json ]] || fail "no JSON sidecar"
 cmp -s "$tmp/a/verdicts.csv" "$tmp/b/verdicts.csv" || fail "claims CSV depends on --threads"
 cmp -s "$tmp/a/verdicts.json" "$tmp/b/verdicts.json" || fail "claims JSON depends on --threads"
-[[ $(head -1 "$tmp/a/verdicts.csv") == "claim,statement,verdict,statistic,p_value,p_adjusted,effect,ci_low,ci_high,n_seeds,power,alternative,mde,paper_effect,informative,family" ]] \
+[[ $(head -1 "$tmp/a/verdicts.csv") == "claim,statement,family,estimand,unit,pairing,test,verdict,reason,p_value,p_adjusted,p_short_adjusted,p_opposite_adjusted,effect,ci_low,ci_high,ci_level_claimed,ci_level_other,n_seeds,event_share_a,event_share_b,power,alternative,mde,paper_effect,informative,previous_verdict,previous_test,previous_p_adjusted,previous_effect,previous_ci_low,previous_ci_high" ]] \
   || fail "claims header"
-# Power at the stated alternative and the MDE: every claim has both, finite, and an
-# informative column that is n/a exactly for the reproduced ones.
-grep -v '^#' "$tmp/a/verdicts.csv" | tail -n +2 | awk -F, '{n = NF; if ($(n-4) !~ /^-?[0-9]/ || $(n-3) !~ /^-?[0-9]/ || $n != "paper" ||
-    ($3 == "reproduced") != ($(n-1) == "n/a")) bad = 1} END {exit bad}' || fail "power, mde, informative or family columns"
-grep -q '"mde_definition"' "$tmp/a/verdicts.json" || fail "JSON lacks the MDE's definition"
-grep -v '^#' "$tmp/a/verdicts.csv" | cut -d, -f1,3 | tail -n +2 | tr '\n' ' ' | grep -qx "R,reproduced N,not_reproduced I,inconclusive S,not_reproduced " \
-  || fail "verdicts: $(cut -d, -f1,3 "$tmp/a/verdicts.csv" | tr '\n' ' ')"
+# The five verdicts, one claim each; power and MDE of the whole rule finite for every claim but
+# the not estimable one (blank, with its reason); informative n/a exactly for the reproduced and
+# the not estimable; the previous rule's verdict beside each.
+python3 - "$tmp/a/verdicts.csv" <<'PY' || fail "verdict, power, mde, informative or previous columns"
+import csv, math, sys
+rows = [r for r in csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith('#'))]
+want = {'R': 'reproduced', 'N': 'contradicted', 'I': 'inconclusive', 'S': 'below_margin', 'E': 'not_estimable'}
+assert {r['claim']: r['verdict'] for r in rows} == want, [(r['claim'], r['verdict']) for r in rows]
+for r in rows:
+    blank = r['verdict'] == 'not_estimable'
+    assert (r['power'] == '' and r['mde'] == '') == blank, r
+    assert (r['reason'] != '') == blank, r
+    if not blank:
+        assert 0 <= float(r['power']) <= 1 and math.isfinite(float(r['mde'])), r
+    assert (r['informative'] == 'n/a') == (r['verdict'] in ('reproduced', 'not_estimable')), r
+    assert r['family'] == 'paper' and r['previous_verdict'] in ('reproduced', 'not_reproduced', 'inconclusive'), r
+PY
+grep -q '"power_rule"' "$tmp/a/verdicts.json" || fail "JSON lacks the power rule"
 grep -q '"claims_sha256"' "$tmp/a/verdicts.json" || fail "JSON lacks the claims file hash"
 
 "$bin" aa --results "$data/results" --claims "$data/claims_example.toml" --spec "$spec" --out "$tmp/aa.csv" --repeats 200
-[[ $(head -1 "$tmp/aa.csv") == claim,agent,test,direction,n_per_half,repeats,alpha,rejections,rejection_rate,se,bound,within_bound,cp_low,cp_high ]] \
+[[ $(head -1 "$tmp/aa.csv") == claim,agent,estimand,test,direction,boundary,n_per_half,repeats,alpha,rejections,not_estimable,rejection_rate,cp_low,cp_high,p_exact,flag ]] \
   || fail "aa header"
 [[ $(wc -l < "$tmp/aa.csv") -eq 7 ]] || fail "aa rows (header, 5 claims, seal)"
 

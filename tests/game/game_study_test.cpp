@@ -97,7 +97,7 @@ AgentResult fake(const GamePlan& plan, const std::string& name, double base, dou
 }
 
 // The engine's verdicts on per-seed values built to decide each way: DAE far below both plain
-// learners (G1, G2 reproduced); RBE above plain Q, against G3's direction (not reproduced).
+// learners (G1, G2 reproduced); RBE above plain Q, against G3's direction (contradicted).
 TEST(GameClaims, TheEnginesVerdictsFollowThePerSeedValues) {
   const GamePlan plan = smallPlan();
   std::vector<AgentResult> results{fake(plan, "q_tmin0.05", 50, 1), fake(plan, "q_tmin1.5", 60, 1),
@@ -107,10 +107,10 @@ TEST(GameClaims, TheEnginesVerdictsFollowThePerSeedValues) {
   EXPECT_EQ(ev.results[0].verdict, claims::Verdict::reproduced);
   EXPECT_NEAR(ev.results[0].effect, -30, 1e-9);
   EXPECT_EQ(ev.results[1].verdict, claims::Verdict::reproduced);
-  EXPECT_EQ(ev.results[2].verdict, claims::Verdict::notReproduced);
+  EXPECT_EQ(ev.results[2].verdict, claims::Verdict::contradicted);
   EXPECT_NEAR(ev.results[2].effect, 10, 1e-9);
   // Holm over the three: each adjusted p at least its raw p.
-  for (const auto& r : ev.results) EXPECT_GE(r.pAdjusted, r.test.p);
+  for (const auto& r : ev.results) EXPECT_GE(r.pAdjusted, r.pBeyond);
 }
 
 }  // namespace

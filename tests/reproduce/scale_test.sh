@@ -26,9 +26,13 @@ rows sc/summary.csv | awk -F, '$5 != 6 || $7 > $6 || $8 < $6 {bad=1} END {exit b
   fail "a band is off: $(rows sc/summary.csv | awk -F, '$5 != 6 || $7 > $6 || $8 < $6' | head -1)"
 ids=$(rows sc/claims.csv | cut -d, -f1 | paste -sd' ')
 [ "$ids" = "Z1-15 Z2-15" ] && ok "claims.csv: $ids" || fail "claims.csv claims: $ids"
-rows sc/claims.csv | grep -v ',scale$' && fail "a claim outside family scale" || ok "family scale"
+# claims.csv by column name (statements are quoted and may hold commas).
+col() { python3 -c "import csv,sys; print('\n'.join(r[sys.argv[1]] for r in csv.DictReader(l for l in open('sc/claims.csv') if not l.startswith('#'))))" "$1"; }
+col family | grep -v '^scale$' && fail "a claim outside family scale" || ok "family scale"
 # n_seeds is the runs pooled per agent (2 triples x 3 seeds).
-rows sc/claims.csv | awk -F, '{print $(NF-6)}' | grep -qv '^6$' && fail "n_seeds is not 6" || ok "n_seeds 6"
+col n_seeds | grep -qv '^6$' && fail "n_seeds is not 6" || ok "n_seeds 6"
+# The runs' times are censored at the horizon: the restricted mean of each claim (issue 21).
+col estimand | grep -qv '^rmst$' && fail "a scale claim's estimand is not rmst" || ok "scale claims on the restricted mean"
 for k in 0 1; do
   "$BIN" maze check-triple sc/mazes/15/$k >/dev/null 2>err.txt || fail "check-triple 15/$k: $(cat err.txt)"
 done

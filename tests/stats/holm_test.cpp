@@ -55,5 +55,30 @@ TEST(Holm, AdjustedValuesAreMonotoneAndNeverBelowTheRawOnes) {
   }
 }
 
+TEST(HolmLevels, TheLevelOfEachDecision) {
+  // The textbook example: ranks 1-4 are H4 (0.005), H1 (0.01), H3 (0.03), H2 (0.04). H4 is tested
+  // at 0.05/4 and rejected, H1 at 0.05/3 and rejected, H3 at 0.05/2 = 0.025 and not rejected:
+  // Holm stops there, so H3 and H2 are both reported at 0.025.
+  const std::vector<double> p{0.01, 0.04, 0.03, 0.005};
+  const auto l = holmLevels(p, 0.05);
+  EXPECT_DOUBLE_EQ(l[3], 0.0125);
+  EXPECT_DOUBLE_EQ(l[0], 0.05 / 3);
+  EXPECT_DOUBLE_EQ(l[2], 0.025);
+  EXPECT_DOUBLE_EQ(l[1], 0.025);
+}
+
+TEST(HolmLevels, PBelowItsLevelExactlyWhenHolmRejects) {
+  Rng rng = makeStream(9, "stats", "holm-levels", 0);
+  for (int trial = 0; trial < 500; ++trial) {
+    const std::size_t m = 1 + static_cast<std::size_t>(uniformBelow(rng, 30));
+    std::vector<double> p(m);
+    // Ties and small values, none exactly on a step alpha / k (where rounding could decide).
+    for (auto& v : p) v = (static_cast<double>(uniformBelow(rng, 1000)) + 0.37) / 10007.0;
+    const auto adjusted = holmAdjust(p);
+    const auto levels = holmLevels(p, 0.05);
+    for (std::size_t i = 0; i < m; ++i) EXPECT_EQ(p[i] <= levels[i], adjusted[i] <= 0.05) << trial << " " << i;
+  }
+}
+
 }  // namespace
 }  // namespace twofacets::stats

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "claims/claims_row.hpp"
 #include "claims/epochs_table.hpp"
 #include "claims/report.hpp"
 #include "config/spec.hpp"
@@ -66,22 +67,25 @@ TEST(StudyPoint, ClaimRowsAreReadBackAndCounted) {
   test::TempDir dir;
   const std::string path = dir.write(
       "claims.csv",
-      sealCsv("claim,statement,verdict,statistic,p_value,p_adjusted,effect,ci_low,ci_high,n_seeds,power,alternative,mde,"
-              "paper_effect,informative,family\n"
-              "C1,\"a, \"\"quoted\"\" one\",reproduced,1,0.001,0.01,2.5,1,4,10,0.9,1.5,1.2,2,n/a,paper\n"
-              "C2,b,not_reproduced,1,0.5,1,-1,-2,0,10,0.1,0.5,0.4,1,yes,paper\n"
-              "C3,c,inconclusive,1,0.2,0.4,0.5,-1,2,10,0.3,0.5,inf,0.5,no,paper\n",
+      sealCsv(std::string(claims::kClaimsHeader) + "\n" +
+                  claims::test::claimsRow({{"claim", "C1"}, {"statement", "\"a, \"\"quoted\"\" one\""}}) +
+                  claims::test::claimsRow({{"claim", "C2"}, {"verdict", "contradicted"}, {"effect", "-1"}}) +
+                  claims::test::claimsRow({{"claim", "C4"}, {"verdict", "below_margin"}}) +
+                  claims::test::claimsRow({{"claim", "C3"}, {"verdict", "inconclusive"}, {"power", "0.3"}}) +
+                  claims::test::claimsRow({{"claim", "C5"}, {"verdict", "not_estimable"}, {"power", ""}}),
               std::string(64, 'a')));
   const auto rows = readClaimRows(path);
-  ASSERT_EQ(rows.size(), 3u);
+  ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[0].claim, "C1");
   EXPECT_EQ(rows[0].effect, "2.5");
   EXPECT_EQ(rows[0].pAdjusted, "0.01");
-  EXPECT_EQ(rows[2].power, "0.3");
+  EXPECT_EQ(rows[3].power, "0.3");
+  EXPECT_EQ(rows[4].power, "");
+  // The five-way verdicts counted in the studies' three classes (claims::threeWayClass).
   const auto c = countVerdicts(rows);
   EXPECT_EQ(c.reproduced, 1);
-  EXPECT_EQ(c.notReproduced, 1);
-  EXPECT_EQ(c.inconclusive, 1);
+  EXPECT_EQ(c.notReproduced, 2);
+  EXPECT_EQ(c.inconclusive, 2);
   const std::string bad = dir.write("bad.csv", sealCsv("claim,verdict\nC1,reproduced\n", std::string(64, 'a')));
   EXPECT_TRUE(test::startsWith(test::inputErrorOf([&] { readClaimRows(bad); }), bad + ":1:"));
   // A point's table read back is checked like every other (O5): an unsealed one is refused.

@@ -1,0 +1,60 @@
+#pragma once
+// The population a claim's simulations draw from: the observed per-unit summaries, moved so that
+// the claim's effect takes a chosen true value (spec/claims.md, "Power of the whole rule"). Used
+// by the power of the whole rule (rule_power.hpp) and the A-vs-A check at the margin (aa.hpp).
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "claims/claim.hpp"
+#include "core/rng.hpp"
+
+namespace twofacets::claims {
+
+// The move that sets the effect to theta, per estimand (effect scale as margin_test.hpp):
+//   mean (welch, t): each group centred on its own mean, the first moved to theta (+ the
+//     threshold): a shift, which keeps each group's shape and spread;
+//   mean, paired (paired_t): the pairs kept, the first member moved by theta - mean difference;
+//   share: the first group's shares moved by s and clamped to [0, 1], s found so that the mean
+//     share (minus the second group's, or the threshold) is theta: a share cannot leave [0, 1];
+//   rmst: the first group's restricted times moved by s and kept within [the earliest time
+//     observed, the horizon] (a time at the horizon is censored there), s found so that the
+//     RMST (difference) is theta;
+//   median (legacy rank tests): as mean, centred on medians.
+// Resampling draws unit indices with uniformBelow, the first group's then the second's (pairs:
+// one index per pair), independently of theta, so every theta sees the same resamples (common
+// random numbers) and each replicate's statistic moves monotonically with theta.
+class ClaimModel {
+ public:
+  ClaimModel(const Claim& claim, std::span<const double> a, std::span<const double> b);
+
+  // The move for a true effect theta; reachable() is false when no move gives it (a share
+  // beyond [0, 1], a restricted mean beyond the horizon).
+  struct Move {
+    double shift = 0.0;
+    bool reachable = true;
+  };
+  Move moveFor(double theta) const;
+
+  // One replicate of the observed sizes at `move` into a and b (resized here).
+  void draw(Rng& rng, const Move& move, std::vector<double>& a, std::vector<double>& b) const;
+  // The same draws without the values: moves `rng` past one replicate.
+  void skip(Rng& rng) const;
+  // The two halves of the first group as an A-vs-A experiment: `order` a permutation of its
+  // units, the first half moved by `move` and the second half as it is.
+  void split(std::span<const std::size_t> order, const Move& move, std::vector<double>& a, std::vector<double>& b) const;
+
+  std::size_t sizeA() const { return a_.size(); }
+  std::size_t sizeB() const { return b_.size(); }
+
+ private:
+  double moved(double v, double shift) const;
+  double effectOf(double shift) const;  // the population effect at a calibrated shift (share, rmst)
+
+  const Claim& claim_;
+  std::vector<double> a_, b_;
+  double centreA_ = 0.0, centreB_ = 0.0, locationB_ = 0.0, lowest_ = 0.0;
+  bool calibrated_ = false;  // share and rmst: the move is found by bisection on the clamped mean
+};
+
+}  // namespace twofacets::claims

@@ -76,7 +76,12 @@ ClaimModel::Move ClaimModel::moveFor(double theta) const {
     m.reachable = false;
     return m;
   }
-  // The smallest shift whose effect reaches theta (the effect is nondecreasing in the shift).
+  // The smallest shift whose effect reaches theta (the effect is nondecreasing in the shift); at
+  // the bottom itself when that already does (every value at the lower bound).
+  if (effectOf(lo) >= theta) {
+    m.shift = lo;
+    return m;
+  }
   for (int i = 0; i < 200 && hi - lo > 0.0; ++i) {
     const double mid = lo + (hi - lo) / 2;
     if (!(mid > lo && mid < hi)) break;
@@ -98,6 +103,12 @@ void ClaimModel::draw(Rng& rng, const Move& move, std::vector<double>& a, std::v
   }
   if (!paired)
     for (auto& v : b) v = b_[static_cast<std::size_t>(uniformBelow(rng, b_.size()))];
+}
+
+void ClaimModel::population(const Move& move, std::vector<double>& a, std::vector<double>& b) const {
+  a.resize(a_.size());
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = moved(a_[i], move.shift);
+  b = b_;
 }
 
 void ClaimModel::skip(Rng& rng) const {

@@ -38,6 +38,8 @@ class ClaimModel {
 
   // One replicate of the observed sizes at `move` into a and b (resized here).
   void draw(Rng& rng, const Move& move, std::vector<double>& a, std::vector<double>& b) const;
+  // The whole population at `move` (every unit once): what the replicates resample.
+  void population(const Move& move, std::vector<double>& a, std::vector<double>& b) const;
   // The same draws without the values: moves `rng` past one replicate.
   void skip(Rng& rng) const;
   // The two halves of the first group as an A-vs-A experiment: `order` a permutation of its

@@ -44,6 +44,19 @@ Survival survival(const Claim& c, std::span<const double> a, std::span<const dou
   return s;
 }
 
+// A threshold claim's sample without any event is a point mass at the horizon tau. Every time
+// lies in [lowest, tau] (lowest = tau minus the window's length: the window's first epoch), so
+// RMST >= tau - (tau - lowest) q, q the chance of an event by tau; no event in n has
+// probability (1 - q)^n, which bounds H0 "RMST <= v" by (1 - (tau - v) / (tau - lowest))^n.
+double rmstLowest(const Claim& c) {
+  return c.horizon - static_cast<double>(c.windows.at(0).last - c.windows.at(0).first + 1);
+}
+double noEventP(const Claim& c, std::size_t n, double v, Direction d) {
+  if (d == Direction::less || v >= c.horizon) return 1.0;
+  const double q0 = (c.horizon - v) / (c.horizon - rmstLowest(c));
+  return q0 >= 1.0 ? 0.0 : std::pow(1.0 - q0, static_cast<double>(n));
+}
+
 stats::ZTestResult rmstZ(const Claim& c, const Survival& s, double value, Direction d) {
   if (comparesTwo(c)) return stats::rmstDifferenceTest(s.a, s.b, value, d);
   return stats::rmstTest(s.a, claimReference(c) + value, d);
@@ -130,9 +143,11 @@ Evidence claimEvidence(const Claim& c, std::span<const double> a, std::span<cons
       const auto z = rmstZ(c, s, 0.0, c.direction);
       e.estimate = comparesTwo(c) ? z.estimate : z.estimate - reference;  // the effect's scale
       e.se = z.se, e.df = kInf;
-      if (s.eventsA + s.eventsB == 0) {
-        zeroVariance(comparesTwo(c) ? "no events: no unit of either group had the event by the horizon"
-                                    : "no events: no unit had the event by the horizon");
+      if (s.eventsA + s.eventsB == 0 && !comparesTwo(c)) {
+        e.exactBound = true;  // one sample at the horizon: the exact binomial bound (noEventP)
+        e.se = 0.0;
+      } else if (s.eventsA + s.eventsB == 0) {
+        zeroVariance("no events: no unit of either group had the event by the horizon");
       } else if (z.se == 0.0) {
         zeroVariance("zero variance: every unit with the event had it at one time and no unit was censored");
       }
@@ -181,7 +196,7 @@ double marginP(const Claim& c, std::span<const double> a, std::span<const double
     }
     case Test::rmst: {
       const Survival s = survival(c, a, b);
-      if (s.eventsA + s.eventsB == 0) return 1.0;
+      if (s.eventsA + s.eventsB == 0) return comparesTwo(c) ? 1.0 : noEventP(c, a.size(), reference + value, d);
       const auto z = rmstZ(c, s, value, d);
       return z.se == 0.0 ? 1.0 : z.p;
     }
@@ -202,6 +217,11 @@ double confidenceBound(const Claim& c, const Evidence& e, std::size_t nA, double
       return stats::shareConfidenceBound(s, nA, level, side) - reference;
     }
     case Test::rmst: {
+      if (e.exactBound) {  // no event: RMST in [tau - (tau - lowest)(1 - level^(1/n)), tau]
+        if (side == Direction::less) return e.estimate;
+        const double q = 1.0 - std::pow(level, 1.0 / static_cast<double>(nA));
+        return c.horizon - (c.horizon - rmstLowest(c)) * q - reference;
+      }
       stats::ZTestResult z{e.estimate, e.se, 0.0, 1.0};
       return stats::zConfidenceBound(z, level, side);
     }

@@ -21,7 +21,9 @@ struct Evidence {
   double estimate = std::numeric_limits<double>::quiet_NaN();
   double se = std::numeric_limits<double>::quiet_NaN();
   double df = std::numeric_limits<double>::quiet_NaN();  // infinity for a z test
-  bool exactBound = false;  // share: every seed at 0 or at 1, decided by the exact binomial bound
+  // share: every seed at 0 or at 1; rmst (one sample): no seed has the event by the horizon.
+  // Decided by the exact binomial bound on the share of seeds away from that bound.
+  bool exactBound = false;
   // estimand rmst: per group, the share of units with the event by the horizon and the RMST;
   // the log-rank and Gehan tests of equal curves, one-sided in the claimed direction (compare).
   double eventShareA = std::numeric_limits<double>::quiet_NaN(), eventShareB = std::numeric_limits<double>::quiet_NaN();

@@ -83,8 +83,15 @@ std::vector<RulePower> wholeRulePower(std::span<const RuleInput> family, const R
       mem.model.reset();
       return;
     }
-    Rng rng = makeStream(options.rootSeed, "claims", in.claim->id, 1);
     std::vector<double> sa, sb;
+    mem.model->population(move, sa, sb);
+    if (!claimEvidence(*in.claim, sa, sb).estimable) {
+      // A point mass moved off its bound is a point mass inside the range: no test can see it.
+      r.why = "the observed summaries are a point mass, and moved to this effect they cannot be tested";
+      mem.model.reset();
+      return;
+    }
+    Rng rng = makeStream(options.rootSeed, "claims", in.claim->id, 1);
     mem.starts.reserve(replicates);
     for (std::size_t k = 0; k < replicates; ++k) {
       mem.starts.push_back(rng);

@@ -19,10 +19,12 @@ std::string breakable(const std::string& text) {
 }  // namespace
 
 int verdictCode(const std::string& verdict, const std::string& where) {
-  if (verdict == "reproduced") return 1;
-  if (verdict == "inconclusive") return 0;
-  if (claims::threeWayClass(verdict) == "not_reproduced") return -1;
-  throw InputError(where + ": verdict '" + verdict + "': expected reproduced, not_reproduced or inconclusive");
+  const std::string three = claims::threeWayClass(verdict);  // the five-way verdicts in the three codes
+  if (three == "reproduced") return 1;
+  if (three == "inconclusive") return 0;
+  if (three == "not_reproduced") return -1;
+  throw InputError(where + ": verdict '" + verdict +
+                   "': expected reproduced, below_margin, contradicted, inconclusive, not_estimable or not_reproduced");
 }
 
 SensitivityTex sensitivityTex(const CsvTable& readings, const CsvTable& table) {

@@ -109,6 +109,27 @@ TEST(MarginTest, RestrictedMeansOfCensoredTimes) {
   EXPECT_EQ(marginP(c, never, never, 0.0, Direction::greater), 1.0);
 }
 
+TEST(MarginTest, NoEventInOneSampleIsDecidedByTheExactBound) {
+  // "Adapts by epoch 140 on average" when no seed of 50 adapts in epochs 81-200 (201 = never):
+  // under H0 RMST <= 140 the chance q of adapting is >= 61 / 120, so no event in 50 has
+  // probability <= (59 / 120)^50; the RMST's lower bound is 201 - 120 (1 - 0.05^(1/50)).
+  Claim c = claimOf(Kind::threshold, claims::Test::rmst, Estimand::rmst, Direction::less, 0.0);
+  c.threshold = 140.0;
+  c.horizon = 201.0;
+  c.windows = {{81, 200}};
+  const std::vector<double> never(50, 201.0);
+  const Evidence e = claimEvidence(c, never, {});
+  EXPECT_TRUE(e.estimable);
+  EXPECT_TRUE(e.exactBound);
+  EXPECT_EQ(e.estimate, 61.0);
+  EXPECT_EQ(e.eventShareA, 0.0);
+  EXPECT_NEAR(marginP(c, never, {}, 0.0, Direction::greater), std::pow(59.0 / 120.0, 50), 1e-25);
+  EXPECT_EQ(marginP(c, never, {}, 0.0, Direction::less), 1.0);  // the claim: never supported
+  EXPECT_NEAR(confidenceBound(c, e, 50, 0.05, Direction::greater), 201.0 - 120.0 * (1.0 - std::pow(0.05, 0.02)) - 140.0,
+              1e-9);
+  EXPECT_EQ(confidenceBound(c, e, 50, 0.05, Direction::less), 61.0);
+}
+
 TEST(MarginTest, OneSampleMeanAgainstTheThresholdPlusTheMargin) {
   Claim c = claimOf(Kind::threshold, claims::Test::t, Estimand::mean, Direction::less, 0.9);
   c.threshold = 13.0;

@@ -75,6 +75,9 @@ set(repro ${PROJECT_SOURCE_DIR}/reproduce)
 # `run`'s outputs and every malformed input (exit 2, one line); claims, aa, curves on the
 # synthetic results and their refusal of damaged results.
 twofacets_script_test(cli_test unit 120 cli/cli_test.sh $<TARGET_FILE:twofacets> ${spec})
+# Half-written outputs (issue 23, O8): run and curves killed at each rename (strace), then run
+# again; ulimit -f; run --replace across protocols; maze generate over triples.
+twofacets_script_test(commit_kill_test unit 300 cli/commit_kill_test.sh $<TARGET_FILE:twofacets> ${spec})
 twofacets_script_test(stats_cli_test unit 120 cli/stats_cli_test.sh $<TARGET_FILE:twofacets> ${data}/claims ${spec}
                       $<TARGET_FILE:twofacets_seal_fixtures>)
 # The textbook's claims (family textbook) on a small real run of the blocking and shortcut
@@ -122,6 +125,9 @@ twofacets_script_test(reproduce_game_test reproduce 300 reproduce/game_test.sh $
 # resubmitted; skipped (77) only where the daemons are not installed and cannot be (not root).
 twofacets_script_test(slurm_test slurm 300 slurm/slurm_test.sh $<TARGET_FILE:twofacets> ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_test PROPERTIES SKIP_RETURN_CODE 77)
+# submit.sh's checks of its arguments, before it creates or submits anything (issue 23), against
+# stand-ins for sbatch and scancel: no cluster needed.
+twofacets_script_test(slurm_submit_args_test unit 60 slurm/submit_args_test.sh $<TARGET_FILE:twofacets> ${PROJECT_SOURCE_DIR})
 # Study shards on one machine (O11): shards side by side and the finishing pass equal to the
 # unsharded run for the three studies, the locks, bad --shard values.
 twofacets_script_test(reproduce_study_shards_test reproduce 300 reproduce/study_shards_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})

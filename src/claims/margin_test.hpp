@@ -48,7 +48,8 @@ double confidenceBound(const Claim& claim, const Evidence& e, std::size_t nA, do
 
 // The three boundaries of the verdict, on the effect's scale: the margin in the claimed
 // direction (sign x min_effect) and zero.
-inline double marginValue(const Claim& c) { return stats::directionSign(c.direction) * c.minEffect; }
+// (+ 0.0: a margin of 0 is 0, not -0, in every output.)
+inline double marginValue(const Claim& c) { return stats::directionSign(c.direction) * c.minEffect + 0.0; }
 inline Direction opposite(Direction d) { return d == Direction::greater ? Direction::less : Direction::greater; }
 
 }  // namespace twofacets::claims

@@ -160,26 +160,40 @@ std::vector<RulePower> wholeRulePower(std::span<const RuleInput> family, const R
       }
       return n;
     };
+    // The excesses over the margin the model can give (a share stays in [0, 1], a time below
+    // the horizon): [eLow, eHigh]; the search stays inside it.
+    const auto [rLow, rHigh] = mem.model->effectRange();
+    const double eLow = std::max(0.0, sign > 0 ? rLow - c.minEffect : -rHigh - c.minEffect);
+    const double eHigh = sign > 0 ? rHigh - c.minEffect : -rLow - c.minEffect;
+    if (!(eHigh >= eLow) || (std::isfinite(eHigh) && count(eHigh) < wanted)) {
+      r.mde = sign * kInfinity;  // none within what the model can give
+      r.testsRun = mem.tests;
+      return;
+    }
     const boost::math::normal z;
     const double zs = boost::math::quantile(z, 1.0 - options.alpha) + boost::math::quantile(z, kMdePower);
-    const double guess = std::max(zs, 0.1) * e.se;
-    const double tolerance = 1e-3 * guess;
+    const double guess = std::clamp(std::max(zs, 0.1) * e.se, eLow, eHigh);
+    const double tolerance = 1e-3 * std::max(std::max(zs, 0.1) * e.se, 0.0);
     double lo = 0.0, hi = kInfinity;
-    if (count(guess) >= wanted) {
+    if (count(eLow) >= wanted) {
+      lo = hi = eLow;  // reproduced as soon as the model can give an effect beyond the margin
+    } else if (count(guess) >= wanted) {
       hi = guess;
-      for (double next = guess / 2; lo == 0.0;) {
+      for (double next = std::max(eLow, guess / 2); lo == 0.0 && next > eLow;) {
         if (count(next) < wanted) {
           lo = next;
         } else {
           hi = next;
           if (next <= tolerance) break;
-          next = std::max(tolerance, next / 4);
+          next = std::max({tolerance, eLow, next / 4});
         }
       }
+      if (lo == 0.0) lo = eLow;
     } else {
       lo = guess;
-      for (int step = 0; hi == kInfinity && step < 40; ++step) {
-        const double x = lo * (step < 4 ? 1.5 : 4.0);
+      for (int step = 0; hi == kInfinity && step < 60; ++step) {
+        const double x = std::min(eHigh, lo * (step < 4 ? 1.5 : 4.0));
+        if (!std::isfinite(x)) break;
         if (count(x) >= wanted) hi = x;
         else lo = x;
       }

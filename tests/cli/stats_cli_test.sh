@@ -72,6 +72,12 @@ expect_input_error "nobody/epochs.csv: cannot open file" \
 expect_input_error "the seed sets of" \
   "$bin" claims --results "$data/results" --claims "$data/claims_few_seeds.toml" --spec "$spec" --out "$tmp/f.csv"
 expect_input_error "no <scenario>/<agent>/epochs.csv found" "$bin" curves --results "$tmp/none" --spec "$spec" --out "$tmp/c3"
+# An estimand that does not fit its metric (issue 21): the mean of a censored time, refused with
+# the claims file's line and column before anything is read or written.
+sed 's/^estimand = "rmst"$/estimand = "mean"/' "$data/claims_verdicts.toml" > "$tmp/censored-mean.toml"
+expect_input_error "censored-mean.toml:86:12: claim E: an adaptation epoch is a time censored" \
+  "$bin" claims --results "$data/results" --claims "$tmp/censored-mean.toml" --spec "$spec" --out "$tmp/cm.csv"
+[[ ! -e $tmp/cm.csv ]] || fail "a refused claims file left an output"
 expect_input_error "cannot open the claims file" \
   "$bin" aa --results "$data/results" --claims "$tmp/none.toml" --spec "$spec" --out "$tmp/x.csv"
 # A results folder that is not what it says (spec/algorithms.md O6) is refused by every reader,

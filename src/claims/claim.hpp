@@ -54,6 +54,9 @@ struct Claim {
   std::string where;  // "file:line:col" of the claim's [[claim]] header, for messages
   std::string scenario;
   std::string family = kPaperFamily;
+  // Pre-registered and tested as such (the claims files' families), or exploratory: a claim a
+  // study derives from them at another setting (issue 21 item 9).
+  bool confirmatory = true;
   Metric metric = Metric::steps;
   Summary summary = Summary::mean;
   std::vector<EpochWindow> windows;  // one for mean / adaptation_epoch, two for change

@@ -168,9 +168,18 @@ ClaimResult evaluateClaim(const Claim& claimAsGiven, std::vector<GroupSummary> g
       v.improvementCi = stats::probabilityOfImprovementInterval(a, b, replicates, family.confidence, rng);
     }
     for (std::size_t g = 0; g < r.groups.size(); ++g) {
+      const auto& values = r.groups[g].values;
       v.iqm.push_back(r.groups[g].iqm);
       Rng rng = makeStream(options.rootSeed, "claims", claim.id, 3 + g);
-      v.iqmCi.push_back(stats::interquartileMeanInterval(r.groups[g].values, replicates, family.confidence, rng));
+      v.iqmCi.push_back(stats::interquartileMeanInterval(values, replicates, family.confidence, rng));
+      std::vector<double> sorted(values.begin(), values.end());
+      std::sort(sorted.begin(), sorted.end());
+      std::vector<double> q(kEcdfPoints);
+      for (std::size_t k = 0; k < kEcdfPoints; ++k)
+        q[k] = stats::quantileOfSorted(sorted, static_cast<double>(k) / static_cast<double>(kEcdfPoints - 1));
+      v.quantiles.push_back(std::move(q));
+      if (claim.estimand == Estimand::rmst)
+        v.survival.push_back(stats::kaplanMeier(stats::censoredAtHorizon(values, claim.horizon)));
     }
   }
   // Unadjusted until the family step.

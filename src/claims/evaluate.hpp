@@ -16,6 +16,7 @@
 #include "claims/rule_power.hpp"
 #include "claims/verdict.hpp"
 #include "stats/bootstrap.hpp"
+#include "stats/kaplan_meier.hpp"
 
 namespace twofacets::claims {
 
@@ -72,7 +73,13 @@ struct AggregateViews {
   // per group: the interquartile mean and its percentile bootstrap interval.
   std::vector<double> iqm;
   std::vector<stats::BootstrapInterval> iqmCi;
+  // per group: the empirical distribution of the per-unit summaries at kEcdfPoints quantiles
+  // (type 7, p = 0, 1/(k-1), ..., 1), the panel a reader compares the groups on.
+  std::vector<std::vector<double>> quantiles;
+  // estimand rmst, per group: the Kaplan-Meier curve (censored at the horizon).
+  std::vector<stats::KaplanMeierCurve> survival;
 };
+inline constexpr std::size_t kEcdfPoints = 101;
 
 struct ClaimResult {
   Claim claim;  // resolved (resolveStatistic): its estimand, test and pairing stated

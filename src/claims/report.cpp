@@ -117,7 +117,8 @@ std::string claimsCsv(const Evaluation& ev) {
     const Claim& c = r.claim;
     const Evidence& e = r.evidence;
     const bool rmst = c.estimand == Estimand::rmst;
-    out += c.id + "," + csvQuote(c.statement) + "," + c.family + "," + estimandName(c.estimand) + "," + unitName(c.unit) +
+    out += c.id + "," + csvQuote(c.statement) + "," + c.family + "," + (c.confirmatory ? "confirmatory" : "exploratory") +
+           "," + estimandName(c.estimand) + "," + unitName(c.unit) +
            "," + pairingName(c.pairing) + "," + testName(c.test) + "," + verdictName(r.verdict) + "," +
            (r.reason.empty() ? "" : csvQuote(r.reason)) + ",";
     out += number(r.pBeyond) + "," + number(r.pAdjusted) + "," + number(r.adjusted.shortOf) + "," +
@@ -189,6 +190,7 @@ std::string claimsJson(const Evaluation& ev) {
     ordered_json x;
     x["id"] = c.id;
     x["family"] = c.family;
+    x["role"] = c.confirmatory ? "confirmatory" : "exploratory";
     x["figure"] = c.figure;
     x["section"] = c.section;
     x["quote"] = c.quote;
@@ -309,6 +311,27 @@ std::string claimsJson(const Evaluation& ev) {
                        {"ci_low", jnumber(r.views.iqmCi[g].low)},
                        {"ci_high", jnumber(r.views.iqmCi[g].high)}});
       v["iqm"] = iqm;
+      ordered_json ecdf = ordered_json::array();
+      for (const auto& q : r.views.quantiles) {
+        ordered_json row = ordered_json::array();
+        for (double value : q) row.push_back(jnumber(value));
+        ecdf.push_back(row);
+      }
+      v["quantiles"] = {{"p", "k / " + std::to_string(kEcdfPoints - 1) + ", k = 0.." + std::to_string(kEcdfPoints - 1) +
+                                  " (type 7), one row per group"},
+                        {"values", ecdf}};
+      if (!r.views.survival.empty()) {
+        ordered_json curves = ordered_json::array();
+        for (std::size_t g = 0; g < r.views.survival.size(); ++g) {
+          const auto& km = r.views.survival[g];
+          ordered_json points = ordered_json::array();
+          for (std::size_t point = 0; point < km.time.size(); ++point)
+            points.push_back({km.time[point], km.atRisk[point], km.events[point], jnumber(km.survival[point]), jnumber(std::sqrt(km.variance[point]))});
+          curves.push_back({{"agent", r.groups[g].agent}, {"columns", {"time", "at_risk", "events", "survival", "se"}},
+                            {"points", points}});
+        }
+        v["kaplan_meier"] = curves;
+      }
       x["aggregate_views"] = v;
     }
     list.push_back(x);

@@ -12,11 +12,12 @@
 namespace twofacets::claims {
 
 inline constexpr const char* kClaimsHeader =
-    "claim,statement,family,estimand,unit,pairing,test,verdict,reason,p_value,p_adjusted,p_short_adjusted,"
+    "claim,statement,family,role,estimand,unit,pairing,test,verdict,reason,p_value,p_adjusted,p_short_adjusted,"
     "p_opposite_adjusted,effect,ci_low,ci_high,ci_level_claimed,ci_level_other,n_seeds,event_share_a,event_share_b,"
     "power,alternative,mde,paper_effect,informative,previous_verdict,previous_test,previous_p_adjusted,"
     "previous_effect,previous_ci_low,previous_ci_high";
-// One row per claim (spec/claims.md "Verdicts"): family (Holm runs within it); estimand, unit,
+// One row per claim (spec/claims.md "Verdicts"): family (Holm runs within it); role
+// (confirmatory or exploratory); estimand, unit,
 // pairing, test; verdict (reproduced, below_margin, contradicted, inconclusive, not_estimable)
 // and reason (why not estimable); p_value: the margin test's (H1 beyond the margin in the
 // claimed direction), p_adjusted its Holm-adjusted value, p_short_adjusted and

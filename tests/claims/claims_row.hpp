@@ -13,7 +13,7 @@ namespace twofacets::claims::test {
 // yourself), the others filled with plausible values of a reproduced paper claim.
 inline std::string claimsRow(const std::map<std::string, std::string>& cells) {
   const std::map<std::string, std::string> defaults{
-      {"statement", "\"s\""}, {"family", "paper"},    {"estimand", "mean"},     {"unit", "seed"},
+      {"statement", "\"s\""}, {"family", "paper"},    {"role", "confirmatory"}, {"estimand", "mean"}, {"unit", "seed"},
       {"pairing", "independent"}, {"test", "welch"}, {"verdict", "reproduced"}, {"p_value", "0.001"},
       {"p_adjusted", "0.01"},   {"p_short_adjusted", "1"}, {"p_opposite_adjusted", "1"}, {"effect", "2.5"},
       {"ci_low", "1"},          {"ci_high", "4"},       {"ci_level_claimed", "0.99"}, {"ci_level_other", "0.95"},

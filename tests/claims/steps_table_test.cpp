@@ -239,8 +239,8 @@ TEST(Families, HolmRunsWithinEachFamily) {
   EXPECT_EQ(both.inputHashes.at(stepsPath(dir, "B", "x")), sha256File(stepsPath(dir, "B", "x")));
   // claims.csv's family column, and the two families' verdicts in one table.
   const std::string csv = claimsCsv(both);
-  EXPECT_NE(csv.find(",statement,family,estimand,"), std::string::npos);
-  EXPECT_NE(csv.find(",textbook,mean,seed,none,t,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",statement,family,role,estimand,"), std::string::npos);
+  EXPECT_NE(csv.find(",textbook,confirmatory,mean,seed,none,t,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\nR,"), std::string::npos);
 
   // onlyFamilies keeps one family, in the file's order, and records it in the inputs.

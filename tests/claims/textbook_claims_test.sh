@@ -22,7 +22,7 @@ C=$tmp/claims.csv
 "$bin" claims --results "$R" --family textbook --spec "$spec" --out "$C" --power-replicates 200 --threads 2 \
   2>"$tmp/claims.stderr" || { fail "claims --family textbook: $(cat "$tmp/claims.stderr")"; exit 1; }
 [[ -f ${C%.csv}.json ]] || fail "no JSON sidecar"
-[[ $(head -1 "$C") == "claim,statement,family,estimand,"* ]] || fail "claims header: $(head -1 "$C")"
+[[ $(head -1 "$C") == "claim,statement,family,role,estimand,"* ]] || fail "claims header: $(head -1 "$C")"
 ids=$(grep -v '^#' "$C" | tail -n +2 | cut -d, -f1 | tr '\n' ' ')
 [[ $ids == "T1 T2 T3 T4 T5 " ]] || fail "rows: '$ids', expected T1-T5"
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "claims/claims_file.hpp"
@@ -101,6 +102,29 @@ TEST(Verdict, TheIntervalIsAtTheLevelOfTheDecision) {
   }
 }
 
+TEST(Verdict, TheAggregateViews) {
+  const auto ev = evaluate("claims_example.toml");
+  const auto& compare = ev.results[0];  // slow against fast: every slow seed above every fast one
+  ASSERT_TRUE(compare.views.computed);
+  EXPECT_EQ(compare.views.probabilityOfImprovement, 1.0);
+  EXPECT_LE(compare.views.improvementCi.low, 1.0);
+  ASSERT_EQ(compare.views.quantiles.size(), 2u);
+  ASSERT_EQ(compare.views.quantiles[0].size(), kEcdfPoints);
+  EXPECT_EQ(compare.views.quantiles[0].front(), *std::min_element(compare.groups[0].values.begin(), compare.groups[0].values.end()));
+  EXPECT_EQ(compare.views.quantiles[0].back(), *std::max_element(compare.groups[0].values.begin(), compare.groups[0].values.end()));
+  EXPECT_DOUBLE_EQ(compare.views.quantiles[0][50], compare.groups[0].median);
+  ASSERT_EQ(compare.views.iqm.size(), 2u);
+  EXPECT_LE(compare.views.iqmCi[0].low, compare.views.iqm[0]);
+  EXPECT_TRUE(compare.views.survival.empty());
+  const auto& rmst = ev.results[4];  // the adaptation epochs: a Kaplan-Meier curve per group
+  ASSERT_EQ(rmst.views.survival.size(), 1u);
+  EXPECT_EQ(rmst.views.survival[0].subjects, 20u);
+  EXPECT_TRUE(std::isnan(rmst.views.probabilityOfImprovement));  // a threshold claim has no second group
+  const std::string json = claimsJson(ev);
+  EXPECT_NE(json.find("\"kaplan_meier\""), std::string::npos);
+  EXPECT_NE(json.find("\"quantiles\""), std::string::npos);
+}
+
 TEST(Verdict, OutputsDoNotDependOnThreads) {
   const auto one = evaluate("claims_example.toml", 1);
   const auto two = evaluate("claims_example.toml", 2);
@@ -113,7 +137,7 @@ TEST(Verdict, CsvQuotesTheStatement) {
   EXPECT_EQ(csvQuote("a \"b\", c"), "\"a \"\"b\"\", c\"");
   const auto csv = claimsCsv(evaluate("claims_verdicts.toml"));
   EXPECT_EQ(csv.substr(0, csv.find('\n')), kClaimsHeader);
-  EXPECT_NE(csv.find("\nR,\"slow takes more steps than fast\",paper,mean,seed,independent,welch,reproduced,,"),
+  EXPECT_NE(csv.find("\nR,\"slow takes more steps than fast\",paper,confirmatory,mean,seed,independent,welch,reproduced,,"),
             std::string::npos)
       << csv;
   // Not estimable: the reason in the row, power and MDE blank.

@@ -21,7 +21,7 @@ cp "$plain"/*.toml "$data"/
 [[ -f $tmp/a/verdicts.json ]] || fail "no JSON sidecar"
 cmp -s "$tmp/a/verdicts.csv" "$tmp/b/verdicts.csv" || fail "claims CSV depends on --threads"
 cmp -s "$tmp/a/verdicts.json" "$tmp/b/verdicts.json" || fail "claims JSON depends on --threads"
-[[ $(head -1 "$tmp/a/verdicts.csv") == "claim,statement,family,estimand,unit,pairing,test,verdict,reason,p_value,p_adjusted,p_short_adjusted,p_opposite_adjusted,effect,ci_low,ci_high,ci_level_claimed,ci_level_other,n_seeds,event_share_a,event_share_b,power,alternative,mde,paper_effect,informative,previous_verdict,previous_test,previous_p_adjusted,previous_effect,previous_ci_low,previous_ci_high" ]] \
+[[ $(head -1 "$tmp/a/verdicts.csv") == "claim,statement,family,role,estimand,unit,pairing,test,verdict,reason,p_value,p_adjusted,p_short_adjusted,p_opposite_adjusted,effect,ci_low,ci_high,ci_level_claimed,ci_level_other,n_seeds,event_share_a,event_share_b,power,alternative,mde,paper_effect,informative,previous_verdict,previous_test,previous_p_adjusted,previous_effect,previous_ci_low,previous_ci_high" ]] \
   || fail "claims header"
 # The five verdicts, one claim each; power and MDE of the whole rule finite for every claim but
 # the not estimable one (blank, with its reason); informative n/a exactly for the reproduced and

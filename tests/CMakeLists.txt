@@ -11,7 +11,8 @@ function(twofacets_area_tests area label)
   endforeach()
 endfunction()
 
-twofacets_area_tests(core unit rng seal staged_files)
+twofacets_area_tests(core unit rng)
+twofacets_area_tests(io unit seal staged_files toml_utf8 toml_table csv register)
 twofacets_area_tests(maze unit maze optimal constraints generate)
 twofacets_area_tests(env unit environment slip)  # slip: E3 and M3a (issue 15 item 1)
 # boltzmann_screen: the screened Boltzmann choice never returns an action the literal code
@@ -23,7 +24,7 @@ twofacets_area_tests(learn unit q_update temperature)
 twofacets_area_tests(explore unit epsilon_greedy)
 twofacets_area_tests(learn unit dyna_model planning_bonus)
 twofacets_area_tests(detect unit detector statistics)
-twofacets_area_tests(config unit settings params spec_register toml_utf8)
+twofacets_area_tests(config unit settings params spec_register)
 twofacets_area_tests(run unit runner sweep output golden reference_runner)
 twofacets_area_tests(study unit study mechanism_probe mechanism cross)
 twofacets_area_tests(report unit discussion)  # the Discussion's facets (tex/discussion.hpp)
@@ -132,3 +133,22 @@ twofacets_script_test(slurm_submit_args_test unit 60 slurm/submit_args_test.sh $
 # Study shards on one machine (O11): shards side by side and the finishing pass equal to the
 # unsharded run for the three studies, the locks, bad --shard values.
 twofacets_script_test(reproduce_study_shards_test reproduce 300 reproduce/study_shards_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
+# The agent protocol (issue 24, docs/agent-protocol.md, P6): the messages and every refusal of an
+# answer (protocol); the echo agent through the pipe equal to its policy in process, thread-count
+# independence, the manifest and identity (external_run); the Python Boltzmann learner against
+# q_tmin0.05 at fixed seeds, and the same test failing for agents that misread states or rewards
+# (agreement); every bad agent of the issue's item 6 on the command line (bad_agents); the
+# installed package used by an outside project (installed_package).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+twofacets_area_tests(agent unit protocol external_run agreement)
+foreach(suite IN ITEMS external_run agreement)
+  target_compile_definitions(${suite}_test PRIVATE TWOFACETS_PYTHON="${Python3_EXECUTABLE}"
+    TWOFACETS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/agents"
+    TWOFACETS_ECHO_AGENT="$<TARGET_FILE:twofacets_echo_agent>")
+  add_dependencies(${suite}_test twofacets_echo_agent)
+endforeach()
+target_link_libraries(external_run_test PRIVATE nlohmann_json::nlohmann_json)
+twofacets_script_test(bad_agents_test unit 300 agent/bad_agents_test.sh $<TARGET_FILE:twofacets> ${spec}
+                      ${data}/agents ${Python3_EXECUTABLE})
+twofacets_script_test(installed_package_test unit 600 agent/installed_package_test.sh $<TARGET_FILE:twofacets> ${spec}
+                      ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE})

@@ -7,7 +7,7 @@
 
 #include "claims/significance.hpp"
 #include "core/error.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 #include "stats/descriptive.hpp"
 #include "stats/kaplan_meier.hpp"
 #include "stats/log_rank.hpp"

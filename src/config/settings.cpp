@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "config/toml_file.hpp"
+#include "io/toml_file.hpp"
 #include "core/error.hpp"
-#include "run/format.hpp"
+#include "io/number.hpp"
 
 namespace twofacets {
 namespace {
@@ -76,6 +76,12 @@ Settings Settings::takePrefix(const std::string& prefix) {
       ++it;
     }
   }
+  return out;
+}
+
+Settings Settings::only(const std::vector<std::string>& keys) const {
+  Settings out;
+  for (const auto& k : keys) out.entries_.emplace(k, get(k));
   return out;
 }
 

@@ -4,10 +4,10 @@
 #include <limits>
 
 #include "core/error.hpp"
-#include "core/files.hpp"
-#include "core/json_seal.hpp"
-#include "core/seal.hpp"
-#include "core/staged_files.hpp"
+#include "io/files.hpp"
+#include "io/json_seal.hpp"
+#include "io/seal.hpp"
+#include "io/staged_files.hpp"
 
 namespace twofacets {
 
@@ -18,7 +18,10 @@ std::string manifestPathOf(const std::string& epochsPath) {
 RecordedResults checkRecordedResults(const std::string& path, const Seal& seal, const ResultsKind& kind,
                                      const std::string& scenario, const std::string& agent) {
   const std::string mpath = manifestPathOf(path);
-  requireNoInterruptedCommit(std::filesystem::path(path).parent_path().string());
+  // A run commits into the pair's folder, a merge into the results folder above it (O8).
+  const std::filesystem::path pair = std::filesystem::path(path).parent_path();
+  requireNoInterruptedCommit(pair.string());
+  if (pair.has_parent_path()) requireNoInterruptedCommit(pair.parent_path().string());
   const auto mtext = readFileIfPresent(mpath);
   if (!mtext)
     throw InputError(mpath + ": missing: every " + kind.file + " needs the manifest.json that " + kind.writers +

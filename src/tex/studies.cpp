@@ -2,7 +2,7 @@
 
 #include "claims/verdict.hpp"
 #include "core/error.hpp"
-#include "tex/latex.hpp"
+#include "io/latex.hpp"
 
 namespace twofacets::tex {
 

@@ -72,13 +72,13 @@ TEST(ClaimsFile, PaperEffectIsOptionalAndSigned) {
 TEST(ClaimsFile, UnknownKeyNamesItsLine) {
   const auto path = writeTemp("unknown.toml", kFamily + compareClaim("colour = \"red\"\n"));
   const auto msg = inputErrorOf([&] { readClaimsFile(path); });
-  EXPECT_EQ(msg.rfind(path + ":20:10: claim C1: unknown key 'colour'", 0), 0u) << msg;
+  EXPECT_EQ(msg.rfind(path + ":20:10: unknown key 'colour' in claim C1 (known: ", 0), 0u) << msg;
 }
 
 TEST(ClaimsFile, UnknownFamilyKeyAndTopLevelKey) {
   const auto a = writeTemp("family.toml", "[family]\nalpha = 0.05\nbootstrap = 1000\nconfidence = 0.95\nseed = 3\n" +
                                               compareClaim());
-  EXPECT_NE(inputErrorOf([&] { readClaimsFile(a); }).find(":5:8: [family]: unknown key 'seed'"), std::string::npos);
+  EXPECT_NE(inputErrorOf([&] { readClaimsFile(a); }).find(":5:8: unknown key 'seed' in [family] (known: alpha, bootstrap, confidence)"), std::string::npos);
   const auto b = writeTemp("top.toml", kFamily + "x = 1\n" + compareClaim());
   EXPECT_NE(inputErrorOf([&] { readClaimsFile(b); }).find("unknown key 'x'"), std::string::npos);
 }
@@ -113,7 +113,7 @@ TEST(ClaimsFile, BadValuesNameTheirLocation) {
       {"", "summary = \"mean\"", "summary = \"total\"", "summary 'total' needs metric 'goals'"},
       {"family = \"book\"\n", "", "", "key 'family' must be one of paper, textbook"},
       {"", "metric = \"steps\"", "metric = 3", "key 'metric' must be a string"},
-      {"", "statement = \"a beats b\"\n", "", ":6:1: claim C1: missing key 'statement'"},
+      {"", "statement = \"a beats b\"\n", "", ":6:1: claim C1 lacks the key 'statement'"},
   };
   int k = 0;
   for (const auto& c : cases) {
@@ -158,12 +158,12 @@ TEST(ClaimsFile, AdaptationEpochNeedsItsKeys) {
   text.replace(text.find("estimand = \"mean\""), 17, "estimand = \"rmst\"");
   text.replace(text.find("test = \"welch\""), 14, "test = \"rmst\"");
   const auto noHorizon = writeTemp("adapt-nohorizon.toml", text);
-  EXPECT_NE(inputErrorOf([&] { readClaimsFile(noHorizon); }).find("missing key 'horizon'"), std::string::npos);
+  EXPECT_NE(inputErrorOf([&] { readClaimsFile(noHorizon); }).find("lacks the key 'horizon'"), std::string::npos);
   const auto late = writeTemp("adapt-late.toml", text + "horizon = 202.0\n");
   EXPECT_NE(inputErrorOf([&] { readClaimsFile(late); }).find("must lie in (81, 201]"), std::string::npos);
   text += "horizon = 201.0\n";
   const auto path = writeTemp("adapt.toml", text);
-  EXPECT_NE(inputErrorOf([&] { readClaimsFile(path); }).find("missing key 'optimal_steps'"), std::string::npos);
+  EXPECT_NE(inputErrorOf([&] { readClaimsFile(path); }).find("lacks the key 'optimal_steps'"), std::string::npos);
   const auto ok = writeTemp("adapt-ok.toml", text + "optimal_steps = 15\ntolerance = 1.5\nrun_length = 5\n");
   EXPECT_EQ(readClaimsFile(ok).claims[0].runLength, 5);
   EXPECT_EQ(readClaimsFile(ok).claims[0].horizon, 201.0);

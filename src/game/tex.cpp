@@ -1,9 +1,11 @@
 #include "game/tex.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
+#include "claims/report.hpp"
 #include "core/error.hpp"
 #include "io/files.hpp"
 #include "io/json_seal.hpp"
@@ -110,15 +112,19 @@ std::map<std::string, std::string> gameTexFiles(const GamePlan& plan, const std:
 
     // The claims: verdict, effect and interval, adjusted p, power, MDE; and the table's rows.
     const CsvTable claimRows = csvTableOf(claimsBody, resultsDir + "/claims.csv");
+    claimRows.expectHeader(claims::kClaimsHeader, "a claims table");
+    // Blank cells (not computed: power and MDE of a claim not estimable) print as "--".
+    auto num = [&](std::size_t r, const char* name) {
+      return claimRows.text(r, name).empty() ? std::numeric_limits<double>::quiet_NaN() : claimRows.number(r, name);
+    };
     std::string table;
     for (std::size_t r = 0; r < claimRows.rows.size(); ++r) {
       const std::string& id = claimRows.text(r, "claim");
       std::string verdict = claimRows.text(r, "verdict");
       for (char& c : verdict)
         if (c == '_') c = ' ';
-      const double effect = claimRows.number(r, "effect"), low = claimRows.number(r, "ci_low"),
-                   high = claimRows.number(r, "ci_high"), p = claimRows.number(r, "p_adjusted"),
-                   power = claimRows.number(r, "power"), mde = claimRows.number(r, "mde");
+      const double effect = num(r, "effect"), low = num(r, "ci_low"), high = num(r, "ci_high"),
+                   p = claimRows.number(r, "p_adjusted"), power = num(r, "power"), mde = num(r, "mde");
       out += define("game", id + "-verdict", verdict);
       out += define("game", id + "-effect", number(effect));
       std::string ci = "[";  // appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict) on that

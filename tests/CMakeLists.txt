@@ -12,7 +12,7 @@ function(twofacets_area_tests area label)
 endfunction()
 
 twofacets_area_tests(core unit rng)
-twofacets_area_tests(io unit seal staged_files toml_utf8 toml_table csv register)
+twofacets_area_tests(io unit files seal staged_files toml_utf8 toml_table csv register)
 twofacets_area_tests(maze unit maze optimal constraints generate)
 twofacets_area_tests(env unit environment slip)  # slip: E3 and M3a (issue 15 item 1)
 # boltzmann_screen: the screened Boltzmann choice never returns an action the literal code

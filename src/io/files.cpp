@@ -13,6 +13,7 @@
 #include <openssl/evp.h>
 
 #include "core/error.hpp"
+#include "io/seal.hpp"
 
 namespace twofacets {
 namespace {
@@ -41,7 +42,9 @@ class Fd {
 
 }  // namespace
 
-std::optional<std::string> readFileIfPresent(const std::string& path, std::uint64_t limit) {
+namespace {
+
+std::optional<std::string> readBytesIfPresent(const std::string& path, std::uint64_t limit) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below.
   Fd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
   if (fd.get() < 0) {
@@ -81,13 +84,29 @@ std::optional<std::string> readFileIfPresent(const std::string& path, std::uint6
   return data;
 }
 
+}  // namespace
+
+std::optional<std::string> readFileIfPresent(const std::string& path, std::uint64_t limit) {
+  auto text = readBytesIfPresent(path, limit);
+  if (!text || !hasSealSidecar(path)) return text;
+  // A body cut inside a line is left alone, so that it reads as cut short, not as a row glued
+  // to the seal line.
+  if (!text->empty() && text->back() != '\n') return text;
+  if (auto seal = readBytesIfPresent(path + std::string(kSealSidecarSuffix), kSpecFileLimit)) {
+    if (text->size() + seal->size() > limit)
+      throw InputError(path + ": more than the " + std::to_string(limit) + " bytes allowed for this kind of file");
+    *text += *seal;
+  }
+  return text;
+}
+
 std::string readFileText(const std::string& path, std::uint64_t limit) {
   auto text = readFileIfPresent(path, limit);
   if (!text) throw InputError(path + ": cannot open file: no such file");
   return std::move(*text);
 }
 
-void writeFileAtomic(const std::string& path, std::string_view content) {
+void writeBytesAtomic(const std::string& path, std::string_view content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   Fd fd(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
   if (fd.get() < 0) writeFailed(path, "cannot write file", errno);
@@ -115,6 +134,18 @@ void writeFileAtomic(const std::string& path, std::string_view content) {
     ::unlink(tmp.c_str());
     writeFailed(path, "cannot rename into place", err);
   }
+}
+
+void writeFileAtomic(const std::string& path, std::string_view content) {
+  if (!hasSealSidecar(path)) return writeBytesAtomic(path, content);
+  const std::string sidecar = path + std::string(kSealSidecarSuffix);
+  if (const auto split = splitSealLine(content)) {
+    writeBytesAtomic(path, split->body);
+    writeBytesAtomic(sidecar, split->sealLine);
+    return;
+  }
+  writeBytesAtomic(path, content);
+  if (::unlink(sidecar.c_str()) != 0 && errno != ENOENT) writeFailed(sidecar, "cannot remove a stale seal file", errno);
 }
 
 bool isFileNameSafe(const std::string& id) {

@@ -44,6 +44,19 @@ bool parseFields(std::string_view fields, Seal& s) {
 
 }  // namespace
 
+bool hasSealSidecar(std::string_view path) {
+  constexpr std::string_view csv = ".csv";
+  return path.size() > csv.size() && path.substr(path.size() - csv.size()) == csv;
+}
+
+std::optional<SealSplit> splitSealLine(std::string_view text) {
+  if (text.empty() || text.back() != '\n') return std::nullopt;
+  const auto start = text.rfind('\n', text.size() - 2);
+  const std::size_t at = start == std::string_view::npos ? 0 : start + 1;
+  if (text.substr(at, kSealPrefix.size()) != kSealPrefix) return std::nullopt;
+  return SealSplit{text.substr(0, at), text.substr(at)};
+}
+
 std::string sealCsv(std::string body, std::string_view inputs) {
   if (!isHex64(inputs)) throw std::logic_error("sealCsv: inputs is not a 64-digit hex hash");
   if (!body.empty() && body.back() != '\n') throw std::logic_error("sealCsv: the body's last line has no newline");
@@ -66,7 +79,7 @@ Unsealed unsealCsv(std::string_view text, const std::string& origin) {
   const std::size_t sealAt = start == std::string_view::npos ? 0 : start + 1;
   const std::string_view line = text.substr(sealAt, text.size() - 1 - sealAt);
   if (line.substr(0, kSealPrefix.size()) != kSealPrefix)
-    return fail("no seal line at the end (cut short, or not written by twofacets)");
+    return fail("no seal line (cut short, or not written by twofacets; on disk a CSV's seal line is NAME.csv.seal beside it)");
   const auto shaAt = line.rfind(kSha);
   Seal s;
   if (shaAt == std::string_view::npos || !parseFields(line.substr(kSealPrefix.size(), shaAt - kSealPrefix.size()), s) ||

@@ -3,10 +3,15 @@
 // short, edited, joined with another or made from other inputs is refused when it is read back,
 // never silently used.
 //
-// A sealed CSV ends with one comment line (gnuplot, pandas `comment='#'` and R
-// `comment.char='#'` skip it):
+// A sealed CSV's text ends with one seal line:
 //
 //   # twofacets-seal v1 lines=<L> inputs=<I> sha256=<S>
+//
+// On disk that line is kept beside the file (O5a): NAME.csv holds the body alone, plain RFC 4180
+// that pandas, R and Python's csv module read with their defaults, and NAME.csv.seal the seal
+// line. The file layer (io/files.hpp, io/staged_files.hpp) splits the text when it writes and
+// joins the two files when it reads, so every reader, hash and check sees the same text as when
+// the line was the file's last: a changed byte of either file is still refused.
 //
 // L: the lines before the seal (the header included); I: 64 hex digits, the hash of what the
 // file was made from (for sweep chunks and epochs.csv, the resolved parameters: runParamsSha256
@@ -15,6 +20,7 @@
 //
 // JSON documents (manifests) are sealed by core/json_seal.hpp.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -31,6 +37,18 @@ struct Seal {
 
 // `body` (complete lines, each ending in '\n') followed by its seal line.
 std::string sealCsv(std::string body, std::string_view inputs);
+
+// O5a: the sidecar of a CSV path ("epochs.csv" -> "epochs.csv.seal"); only paths ending in .csv
+// have one.
+inline constexpr std::string_view kSealSidecarSuffix = ".seal";
+bool hasSealSidecar(std::string_view path);
+// A sealed text cut into its body and its seal line (both ending in '\n'); nullopt when the
+// last line is not a seal line.
+struct SealSplit {
+  std::string_view body;
+  std::string_view sealLine;
+};
+std::optional<SealSplit> splitSealLine(std::string_view text);
 
 struct Unsealed {
   std::string_view body;  // everything before the seal line

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "io/files.hpp"
 #include "io/folder_lock.hpp"
+#include "io/seal.hpp"
 
 namespace twofacets {
 namespace fs = std::filesystem;
@@ -57,11 +58,24 @@ bool safeRelative(const std::string& p) {
 
 void StagedFiles::add(std::string relativePath, std::string content) {
   if (!safeRelative(relativePath)) throw std::logic_error("StagedFiles: not a plain relative path: " + relativePath);
+  // O5a: a sealed CSV is two files of the commit; a CSV without a seal replaces a stale one.
+  if (hasSealSidecar(relativePath)) {
+    std::string sidecar = relativePath + std::string(kSealSidecarSuffix);
+    if (const auto split = splitSealLine(content)) {
+      std::string seal(split->sealLine);
+      content.resize(split->body.size());
+      files_.emplace_back(std::move(relativePath), std::move(content));
+      files_.emplace_back(std::move(sidecar), std::move(seal));
+      return;
+    }
+    removals_.push_back(std::move(sidecar));
+  }
   files_.emplace_back(std::move(relativePath), std::move(content));
 }
 
 void StagedFiles::remove(std::string relativePath) {
   if (!safeRelative(relativePath)) throw std::logic_error("StagedFiles: not a plain relative path: " + relativePath);
+  if (hasSealSidecar(relativePath)) removals_.push_back(relativePath + std::string(kSealSidecarSuffix));
   removals_.push_back(std::move(relativePath));
 }
 
@@ -149,7 +163,7 @@ void StagedFiles::commit(const std::function<void()>& check) {
     std::string list;
     for (const auto& [rel, content] : files_) {
       createFolders((staging / rel).parent_path(), folder_);
-      writeFileAtomic((staging / rel).string(), content);
+      writeBytesAtomic((staging / rel).string(), content);
       list += rel;
       list += '\n';
     }

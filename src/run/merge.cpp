@@ -37,6 +37,7 @@ std::vector<ChunkFile> listChunks(const std::string& folder, const std::string& 
   for (const auto& e : fs::directory_iterator(folder, ec)) {
     const std::string name = e.path().filename().string();
     if (name.find(".tmp.") != std::string::npos) continue;
+    if (name.size() > kSealSidecarSuffix.size() && name.ends_with(kSealSidecarSuffix)) continue;  // read with its chunk (O5a)
     const auto range = parseChunkFileName(name);
     if (!range || !e.is_regular_file())
       throw InputError("merge " + pairName + ": " + e.path().string() + " is not a chunk file (expected A-B.csv)");

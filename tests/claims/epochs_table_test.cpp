@@ -83,8 +83,9 @@ TEST(EpochTable, TheManifestBesideItMustRecordExactlyThisFile) {
             std::string::npos);
   // A manifest sealed for other bytes.
   const auto swapped = test::writeResults("swapped", kHeader + rows);
-  std::filesystem::copy_file(test::writeResults("another", kHeader + rows.substr(0, rows.size() / 2)),
-                             swapped, std::filesystem::copy_options::overwrite_existing);
+  const auto another = test::writeResults("another", kHeader + rows.substr(0, rows.size() / 2));
+  for (const std::string suffix : {"", ".seal"})  // the file with its seal (O5a), as a user copies it
+    std::filesystem::copy_file(another + suffix, swapped + suffix, std::filesystem::copy_options::overwrite_existing);
   EXPECT_NE(inputErrorOf([&] { readEpochTable(swapped, "S1", "x"); }).find("manifest.json: does not match"),
             std::string::npos);
 }

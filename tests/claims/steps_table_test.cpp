@@ -152,8 +152,9 @@ TEST(StepTable, TheSealAndTheManifestMustRecordExactlyThisFile) {
   const auto other = writeSteps(tempDir("other"), "B", "x", body, 0, 1, 4);
   EXPECT_NE(inputErrorOf([&] { readStepTable(other, "B", "y"); }).find("the manifest of B/x, not of B/y"), std::string::npos);
   const auto swapped = writeSteps(tempDir("swapped"), "B", "x", body, 0, 1, 4);
-  fs::copy_file(writeSteps(tempDir("another"), "B", "x", kHeader + regularRows("B", "x", 0, 1, 4) + "\n", 0, 1, 4),
-                swapped, fs::copy_options::overwrite_existing);
+  const auto another = writeSteps(tempDir("another"), "B", "x", kHeader + regularRows("B", "x", 0, 1, 4) + "\n", 0, 1, 4);
+  for (const std::string suffix : {"", ".seal"})  // the file with its seal (O5a), as a user copies it
+    fs::copy_file(another + suffix, swapped + suffix, fs::copy_options::overwrite_existing);
   EXPECT_NE(inputErrorOf([&] { readStepTable(swapped, "B", "x"); }).find("manifest.json: does not match"), std::string::npos);
   EXPECT_NE(inputErrorOf([&] { readStepTable(tempDir("none") + "/steps.csv", "B", "x"); }).find("cannot open file"),
             std::string::npos);

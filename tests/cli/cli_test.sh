@@ -68,20 +68,24 @@ resource_error() {
 run_ok a --scenario S1 --agent rbdae --seeds 0-4
 if [ -f "$tmp/a/epochs.csv" ]; then
   lines=$(wc -l <"$tmp/a/epochs.csv")
-  [ "$lines" -eq 1002 ] || fail "epochs.csv has $lines lines, expected 1002 (header + 5 seeds x 200 epochs + seal)"
+  [ "$lines" -eq 1001 ] || fail "epochs.csv has $lines lines, expected 1001 (header + 5 seeds x 200 epochs; the seal is beside it)"
   head -n 1 "$tmp/a/epochs.csv" | grep -qx 'scenario,agent,seed,epoch,maze,steps,reached_goal,estimation_error,detections,temperature,learning_rate' ||
     fail "epochs.csv header: $(head -n 1 "$tmp/a/epochs.csv")"
   sed -n 2p "$tmp/a/epochs.csv" | grep -q '^S1,rbdae,0,1,M1,' || fail "first row: $(sed -n 2p "$tmp/a/epochs.csv")"
-  tail -n 2 "$tmp/a/epochs.csv" | head -n 1 | grep -q '^S1,rbdae,4,200,M2,' || fail "last row: $(tail -n 2 "$tmp/a/epochs.csv")"
-  tail -n 1 "$tmp/a/epochs.csv" | grep -Eq '^# twofacets-seal v1 lines=1001 inputs=[0-9a-f]{64} sha256=[0-9a-f]{64}$' ||
-    fail "seal line: $(tail -n 1 "$tmp/a/epochs.csv")"
+  tail -n 1 "$tmp/a/epochs.csv" | grep -q '^S1,rbdae,4,200,M2,' || fail "last row: $(tail -n 1 "$tmp/a/epochs.csv")"
+  # O5a: the seal is the one line of epochs.csv.seal, and the CSV is plain: Python's csv module
+  # reads it with its defaults, one column count on every row.
+  [ "$(wc -l <"$tmp/a/epochs.csv.seal")" -eq 1 ] && grep -Eq '^# twofacets-seal v1 lines=1001 inputs=[0-9a-f]{64} sha256=[0-9a-f]{64}$' "$tmp/a/epochs.csv.seal" ||
+    fail "seal file: $(cat "$tmp/a/epochs.csv.seal")"
+  python3 -c 'import csv,sys; rows=list(csv.reader(open(sys.argv[1], newline=""))); sys.exit(len(rows) != 1001 or len({len(r) for r in rows}) != 1)' "$tmp/a/epochs.csv" ||
+    fail "epochs.csv is not plain CSV with one column count"
 else
   fail "no epochs.csv"
 fi
 [ -f "$tmp/a/manifest.json" ] || fail "no manifest.json"
 grep -q '"root_seed": 2006' "$tmp/a/manifest.json" || fail "manifest.json lacks the root seed"
 grep -q '"count": 5' "$tmp/a/manifest.json" || fail "manifest.json lacks the seed count"
-[ -z "$(ls "$tmp/a" | grep -v -x -e epochs.csv -e manifest.json)" ] || fail "stray files in the out folder: $(ls "$tmp/a")"
+[ -z "$(ls "$tmp/a" | grep -v -x -e epochs.csv -e epochs.csv.seal -e manifest.json)" ] || fail "stray files in the out folder: $(ls "$tmp/a")"
 
 # The same run again, and with 1 and 2 threads: byte-identical epochs.csv.
 run_ok b --scenario S1 --agent rbdae --seeds 0-4
@@ -94,7 +98,7 @@ cmp -s "$tmp/a/epochs.csv" "$tmp/t1/epochs.csv" || fail "default threads and --t
 # --set reaches the run; a nested --out folder is created.
 run_ok nested/deeper --scenario S2 --agent q_tmin2 --seeds 3 --set epoch.count=5 --set maze.change_epoch=3
 if [ -f "$tmp/nested/deeper/epochs.csv" ]; then
-  [ "$(wc -l <"$tmp/nested/deeper/epochs.csv")" -eq 7 ] || fail "--set epoch.count=5: not 5 rows (and header, seal)"
+  [ "$(wc -l <"$tmp/nested/deeper/epochs.csv")" -eq 6 ] || fail "--set epoch.count=5: not 5 rows (and header)"
   sed -n 4p "$tmp/nested/deeper/epochs.csv" | grep -q '^S2,q_tmin2,3,3,M3,' || fail "--set maze.change_epoch=3 not applied"
 else
   fail "no nested epochs.csv"

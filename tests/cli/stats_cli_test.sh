@@ -35,14 +35,14 @@ grep -q '"claims_sha256"' "$tmp/a/verdicts.json" || fail "JSON lacks the claims 
 "$bin" aa --results "$data/results" --claims "$data/claims_example.toml" --spec "$spec" --out "$tmp/aa.csv" --repeats 200
 [[ $(head -1 "$tmp/aa.csv") == claim,agent,test,direction,n_per_half,repeats,alpha,rejections,rejection_rate,se,bound,within_bound,cp_low,cp_high ]] \
   || fail "aa header"
-[[ $(wc -l < "$tmp/aa.csv") -eq 7 ]] || fail "aa rows (header, 5 claims, seal)"
+[[ $(wc -l < "$tmp/aa.csv") -eq 6 ]] || fail "aa rows (header, 5 claims)"
 
 "$bin" curves --results "$data/results" --spec "$spec" --out "$tmp/c1" --replicates 200 --threads 1
 "$bin" curves --results "$data/results" --spec "$spec" --out "$tmp/c2" --replicates 200 --threads 2
 [[ -f $tmp/c1/S1/slow/curves.csv ]] || fail "no curves.csv"
 diff -r "$tmp/c1" "$tmp/c2" > /dev/null || fail "curves depend on --threads"
 [[ $(head -1 "$tmp/c1/S1/slow/curves.csv") == epoch,metric,stat,value,low,high ]] || fail "curves header"
-[[ $(wc -l < "$tmp/c1/S1/slow/curves.csv") -eq 26 ]] || fail "curves rows (4 epochs x 2 metrics x 3 stats + header + seal)"
+[[ $(wc -l < "$tmp/c1/S1/slow/curves.csv") -eq 25 ]] || fail "curves rows (4 epochs x 2 metrics x 3 stats + header)"
 "$bin" verify "$tmp/a" "$tmp/aa.csv" "$tmp/c1" 2> /dev/null || fail "the outputs do not verify"
 
 expect_input_error() {  # expected-substring command...
@@ -88,21 +88,21 @@ cp "$data/results/S1/fast/manifest.json" "$tmp/wrongmanifest/S1/slow/manifest.js
 refused_by_readers wrongmanifest "wrongmanifest/S1/slow/manifest.json: the manifest of S1/fast, not of S1/slow"
 # Another pair's epochs.csv and manifest moved in together (relabelled by copying).
 damaged moved
-cp "$data/results/S1/fast/epochs.csv" "$data/results/S1/fast/manifest.json" "$tmp/moved/S1/slow/"
+cp "$data/results/S1/fast/epochs.csv" "$data/results/S1/fast/epochs.csv.seal" "$data/results/S1/fast/manifest.json" "$tmp/moved/S1/slow/"
 refused_by_readers moved "moved/S1/slow/manifest.json: the manifest of S1/fast"
 # The epochs.csv of another run beside this manifest.
 damaged replaced
-cp "$data/results/S1/fast2/epochs.csv" "$tmp/replaced/S1/fast/epochs.csv"
+cp "$data/results/S1/fast2/epochs.csv" "$tmp/replaced/S1/fast/epochs.csv" && cp "$data/results/S1/fast2/epochs.csv.seal" "$tmp/replaced/S1/fast/epochs.csv.seal"
 refused_by_readers replaced "replaced/S1/fast/manifest.json: does not match"
 # No manifest.
 damaged nomanifest && rm "$tmp/nomanifest/S1/fast/manifest.json"
 refused_by_readers nomanifest "nomanifest/S1/fast/manifest.json: missing"
-# A plain CSV (not written by the suite).
-damaged plain && cp "$plain/results/S1/fast/epochs.csv" "$tmp/plain/S1/fast/epochs.csv"
-refused_by_readers plain "plain/S1/fast/epochs.csv: no seal line at the end"
+# A plain CSV (not written by the suite): no seal file beside it (O5a).
+damaged plain && cp "$plain/results/S1/fast/epochs.csv" "$tmp/plain/S1/fast/epochs.csv" && rm -f "$tmp/plain/S1/fast/epochs.csv.seal"
+refused_by_readers plain "plain/S1/fast/epochs.csv: no seal line"
 
 # The report reads the tables back with the same checks.
-cp "$tmp/a/verdicts.csv" "$tmp/edited.csv" && sed -i '2s/reproduced/not_reproduced/' "$tmp/edited.csv"
+cp "$tmp/a/verdicts.csv" "$tmp/edited.csv" && cp "$tmp/a/verdicts.csv.seal" "$tmp/edited.csv.seal" && sed -i '2s/reproduced/not_reproduced/' "$tmp/edited.csv"
 expect_input_error "edited.csv: the content does not match its seal" \
   "$bin" tex claims --verdicts "$tmp/edited.csv" --claims "$data/claims_verdicts.toml" --out "$tmp/gen"
 [[ ! -e $tmp/gen ]] || fail "tex wrote output from an edited table"

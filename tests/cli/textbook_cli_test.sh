@@ -34,9 +34,9 @@ fi
 csv=$D/steps.csv
 [ -f "$csv" ] || { echo "FAIL: no steps.csv" >&2; exit 1; }
 [ ! -e "$D/epochs.csv" ] || fail "epochs.csv written under the time-step budget"
-[ -z "$(ls "$D" | grep -v -x -e steps.csv -e manifest.json)" ] || fail "stray files in the out folder: $(ls "$D")"
+[ -z "$(ls "$D" | grep -v -x -e steps.csv -e steps.csv.seal -e manifest.json)" ] || fail "stray files in the out folder: $(ls "$D")"
 [ "$(head -n 1 "$csv")" = "scenario,agent,seed,step,cumulative_reward" ] || fail "header: $(head -n 1 "$csv")"
-[ "$(wc -l <"$csv")" -eq 15002 ] || fail "$(wc -l <"$csv") lines, expected 1 + 5 x 3000 + the seal"
+[ "$(wc -l <"$csv")" -eq 15001 ] || fail "$(wc -l <"$csv") lines, expected 1 + 5 x 3000"
 # Every row: the scenario and agent, seeds 0-4 ascending, steps 1..3000 in order per seed, the
 # cumulative reward from 0 or 1 at step 1 rising by 0 or 1 a step (at most one goal a step).
 rows=$(awk -F, 'NR == 1 || /^#/ { next }
@@ -51,15 +51,16 @@ rows=$(awk -F, 'NR == 1 || /^#/ { next }
   END { if (n != 15000) print n " rows"; if (expect_seed != 5) print expect_seed " seeds"
         for (s = 0; s < 5; s++) if (goals[s] < 1) print "seed " s " never reached the goal" }' expect_seed=0 "$csv")
 [ -z "$rows" ] || fail "steps.csv rows: $rows"
-# The seal (O5): the last line, counting the lines before it, the SHA-256 of every byte before
-# " sha256=" recomputed here.
-seal=$(tail -n 1 "$csv")
+# The seal (O5, O5a): steps.csv is plain CSV, its seal the one line of steps.csv.seal, counting
+# the CSV's lines, the SHA-256 of every byte before " sha256=" recomputed here.
+grep -q '^#' "$csv" && fail "steps.csv holds a comment line (the seal belongs in steps.csv.seal)"
+seal=$(cat "$csv.seal")
 [[ $seal =~ ^#\ twofacets-seal\ v1\ lines=15001\ inputs=([0-9a-f]{64})\ sha256=([0-9a-f]{64})$ ]] ||
   fail "seal line: $seal"
 inputs=${BASH_REMATCH[1]:-}
 sha=${BASH_REMATCH[2]:-}
-size=$(stat -c %s "$csv")
-[ "$(head -c $((size - 73)) "$csv" | sha256sum | cut -d' ' -f1)" = "$sha" ] || fail "the seal's sha256 is not that of the file"
+size=$(($(stat -c %s "$csv") + $(stat -c %s "$csv.seal")))
+[ "$(cat "$csv" "$csv.seal" | head -c $((size - 73)) | sha256sum | cut -d' ' -f1)" = "$sha" ] || fail "the seal's sha256 is not that of the file"
 # The manifest's record of steps.csv (O9): lines, inputs, sha256 as in the seal, seeds, budget.
 m=$D/manifest.json
 record=$(sed -n '/"outputs": {/,/^  }/p' "$m")
@@ -72,7 +73,7 @@ grep -q '"budget.steps": 3000' "$m" || fail "the manifest lacks budget.steps"
 "$bin" verify "$D" >/dev/null 2>"$tmp/verify.stderr" || fail "verify refuses the run: $(cat "$tmp/verify.stderr")"
 
 # A row edited after the run: verify refuses it (O5), exit 2, naming the file.
-mkdir -p "$tmp/damaged" && cp "$csv" "$m" "$tmp/damaged/"
+mkdir -p "$tmp/damaged" && cp "$csv" "$csv.seal" "$m" "$tmp/damaged/"
 sed -i '3s/,0$/,1/' "$tmp/damaged/steps.csv"
 "$bin" verify "$tmp/damaged" >/dev/null 2>"$tmp/damaged.stderr"
 status=$?
@@ -83,7 +84,7 @@ grep -q "$tmp/damaged/steps.csv: the content does not match its seal" "$tmp/dama
 # A sealed steps.csv of other seeds beside this run's manifest: verify checks it against the
 # manifest (O9) and refuses it, exit 2, naming the file.
 "$bin" run --scenario blocking --agent dynaq --seeds 5-6 --out "$tmp/other" >/dev/null 2>&1 || fail "run 5-6 failed"
-mkdir -p "$tmp/mixed" && cp "$m" "$tmp/mixed/" && cp "$tmp/other/steps.csv" "$tmp/mixed/"
+mkdir -p "$tmp/mixed" && cp "$m" "$tmp/mixed/" && cp "$tmp/other/steps.csv" "$tmp/other/steps.csv.seal" "$tmp/mixed/"
 "$bin" verify "$tmp/mixed" >/dev/null 2>"$tmp/mixed.stderr"
 status=$?
 [ "$status" -eq 2 ] || fail "verify of another run's steps.csv: exit status $status, expected 2"

@@ -19,6 +19,23 @@ make -s -C "$src" -f Makefile.paper report NO_BUILD=1 BUILD="$build" JOBS=2 \
   CURVE_REPLICATES=100 POWER_REPLICATES=100 AA_REPEATS=50 CAL_TRIALS=2000 > "$tmp/make.log" 2>&1 \
   || { tail -30 "$tmp/make.log" >&2; fail "make -f Makefile.paper report failed"; }
 
+# Plain CSV (O5a): every results CSV loads in Python's csv module with its defaults, one column
+# count on every row and no comment line; every one the suite sealed has its seal file beside it.
+python3 - "$tmp/results" <<'PY' || fail "a results CSV is not plain CSV (above)"
+import csv, pathlib, sys
+bad = 0
+files = sorted(pathlib.Path(sys.argv[1]).rglob('*.csv'))
+for f in files:
+    rows = list(csv.reader(open(f, newline='')))
+    widths = {len(r) for r in rows}
+    if not rows or len(widths) != 1 or any(r and r[0].startswith('#') for r in rows):
+        print(f'{f}: {len(rows)} rows, column counts {sorted(widths)}', file=sys.stderr); bad += 1
+sealed = sum(1 for f in files if f.with_name(f.name + '.seal').is_file())
+if len(files) < 100 or sealed < len(files) // 2:
+    print(f'{len(files)} CSV files, {sealed} with a seal file: not the main job\'s results?', file=sys.stderr); bad += 1
+sys.exit(1 if bad else 0)
+PY
+
 pdf=$tmp/report/report.pdf
 [ -s "$pdf" ] || fail "no $pdf"
 pages=$(pdfinfo "$pdf" | awk '/^Pages:/ {print $2}')
@@ -63,21 +80,21 @@ check_claims() {  # CSV -> 0 iff every claim's row in the PDF shows the CSV's ve
     grep -qE "^ *$id +([0-9a-z]+|S&B( Ex\.)? [0-9.]+) +$words( |$)" "$tmp/report.txt" || { echo "claim $id: no row with verdict '$words'" >&2; ok=1; }
   done < <(python3 - "$csv" <<'PY'
 import csv, sys
-for row in csv.DictReader(l for l in open(sys.argv[1], newline='') if not l.startswith('# twofacets-seal ')):
+for row in csv.DictReader(open(sys.argv[1], newline='')):
     print(row['claim'] + ',' + row['verdict'])
 PY
 )
   return $ok
 }
 claims=$tmp/results/claims.csv
-[ "$(python3 -c 'import csv,sys; print(sum(1 for _ in csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith("# twofacets-seal "))))' "$claims")" -ge 20 ] \
+[ "$(python3 -c 'import csv,sys; print(sum(1 for _ in csv.DictReader(open(sys.argv[1]))))' "$claims")" -ge 20 ] \
   || fail "claims.csv has fewer than 20 claims"
 check_claims "$claims" || fail "the PDF's claims table does not match $claims"
 
 # The same check must reject a CSV whose first verdict is another one.
 python3 - "$claims" "$tmp/wrong.csv" <<'PY'
 import csv, sys
-rows = list(csv.DictReader(l for l in open(sys.argv[1], newline='') if not l.startswith('# twofacets-seal ')))
+rows = list(csv.DictReader(open(sys.argv[1], newline='')))
 other = {'reproduced': 'not_reproduced', 'not_reproduced': 'inconclusive', 'inconclusive': 'reproduced'}
 rows[0]['verdict'] = other[rows[0]['verdict']]
 with open(sys.argv[2], 'w', newline='') as f:
@@ -94,7 +111,7 @@ while IFS=, read -r id e r nr i; do
   confirmed=$((confirmed + 1))
 done < <(python3 - "$tmp/results/sensitivity/confirm.csv" <<'PY'
 import csv, sys
-for row in csv.DictReader(l for l in open(sys.argv[1], newline='') if not l.startswith('# twofacets-seal ')):
+for row in csv.DictReader(open(sys.argv[1], newline='')):
     print(','.join([row['reading'], row['exploratory_reproduced'], row['reproduced'], row['not_reproduced'], row['inconclusive']]))
 PY
 )

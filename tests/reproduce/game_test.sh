@@ -17,9 +17,9 @@ fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
 for f in rounds.csv seeds.csv claims.csv; do
   cmp -s "$tmp/a/$f" "$tmp/b/$f" || fail "$f differs between 1 and 2 threads"
 done
-# test_seeds 0-29: 5 agents x 4000 rounds, 5 x 30 x 4 segments, 3 claims (+ header and seal each).
-[ "$(wc -l < "$tmp/a/rounds.csv")" -eq 20002 ] || fail "rounds.csv has $(wc -l < "$tmp/a/rounds.csv") lines"
-[ "$(wc -l < "$tmp/a/seeds.csv")" -eq 602 ] || fail "seeds.csv has $(wc -l < "$tmp/a/seeds.csv") lines"
+# test_seeds 0-29: 5 agents x 4000 rounds, 5 x 30 x 4 segments, 3 claims (+ a header each; the seal is beside).
+[ "$(wc -l < "$tmp/a/rounds.csv")" -eq 20001 ] || fail "rounds.csv has $(wc -l < "$tmp/a/rounds.csv") lines"
+[ "$(wc -l < "$tmp/a/seeds.csv")" -eq 601 ] || fail "seeds.csv has $(wc -l < "$tmp/a/seeds.csv") lines"
 for id in G1 G2 G3; do grep -q "^$id," "$tmp/a/claims.csv" || fail "claims.csv lacks $id"; done
 grep -q '"count":30' <(tr -d ' \n' < "$tmp/a/manifest.json") || fail "the manifest does not record 30 seeds"
 # The per-round band holds its mean; the coordination mean of a round is a share of 30 seeds.

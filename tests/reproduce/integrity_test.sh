@@ -81,17 +81,17 @@ cp -r whole swapped
 check_damaged swapped "the content does not match its seal"
 cp -r whole duprow && sed '4p' "whole/$C/$f" >"duprow/$C/$f" && check_damaged duprow "[0-9]+ lines before the seal, the seal says"
 cp -r whole truncated && head -c 2000 "whole/$C/$f" >"truncated/$C/$f" && check_damaged truncated "cut short"
-cp -r whole atrow && head -n 40 "whole/$C/$f" >"atrow/$C/$f" && check_damaged atrow "no seal line"
+cp -r whole atrow && head -n 40 "whole/$C/$f" >"atrow/$C/$f" && check_damaged atrow "[0-9]+ lines before the seal, the seal says"
 # Another pair's chunk, relabelled to this pair (its rows then match the names) or as it is.
 cp -r whole relabelled
 sed 's/^S2,rbdae,/S1,q_tmin0.05,/' "whole/S2/rbdae/chunks/$f" >"relabelled/$C/$f"
 check_damaged relabelled "the content does not match its seal"
-cp -r whole foreign && cp "whole/S2/rbdae/chunks/$f" "foreign/$C/$f"
+cp -r whole foreign && cp "whole/S2/rbdae/chunks/$f" "whole/S2/rbdae/chunks/$f.seal" "foreign/$C/"
 check_damaged foreign "made from other inputs than the sweep's parameters"
 
 # --- chunks of another run's parameters ------------------------------------------------------
 sweep --out other "${OTHER[@]}" 2>/dev/null || fail "the sweep with other settings"
-cp -r whole mixed && cp "other/$C/$f" "mixed/$C/$f"
+cp -r whole mixed && cp "other/$C/$f" "other/$C/$f.seal" "mixed/$C/"
 check_damaged mixed "made from other inputs than the sweep's parameters"
 # Shards of two settings copied together: every foreign chunk is refused, never merged.
 sweep --out sa --shard 0/2 "${SHORT[@]}" 2>/dev/null && sweep --out sb --shard 1/2 "${OTHER[@]}" 2>/dev/null \

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/files.hpp"
 #include "io/json_seal.hpp"
 #include "io/seal.hpp"
 #include "run/identity.hpp"
@@ -27,12 +28,8 @@ namespace fs = std::filesystem;
 const std::string kTiny = std::string(TWOFACETS_TEST_DATA_DIR) + "/plans/tiny.toml";
 const std::vector<std::string> kShort{"epoch.count=12", "maze.change_epoch=7"};
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+// The text as readers see it: a CSV joined with its seal file (O5a).
+std::string readFile(const fs::path& p) { return readFileText(p.string()); }
 
 class SweepMerge : public ::testing::Test {
  protected:

@@ -55,8 +55,9 @@ for pair in "${PAIRS[@]}"; do
     "${SHORT[@]}" --out "run/$pair" || fail "run $pair"
   if cmp -s "run/$pair/epochs.csv" "whole/$pair/epochs.csv"; then ok "merged $pair == twofacets run"
   else fail "merged $pair differs from twofacets run"; fi
-  n=$(ls "whole/$pair/chunks" | wc -l)
+  n=$(ls "whole/$pair/chunks" | grep -c '\.csv$')
   [ "$n" -eq 7 ] || fail "$pair: $n chunk files, expected 7"
+  [ "$(ls "whole/$pair/chunks" | grep -c '\.csv\.seal$')" -eq 7 ] || fail "$pair: not one seal file a chunk (O5a)"
 done
 
 # --- one thread gives the same bytes as two ----------------------------------------------
@@ -131,28 +132,28 @@ expect_merge_error missing 'merge S1/q_tmin0\.05: seed 6 is missing' "a deleted 
 # A chunk made by `run` is sealed with the same parameters, so merge reaches its seed checks.
 cp -r whole duplicated
 "$BIN" run --spec "$SPEC" --scenario S1 --agent q_tmin0.05 --seeds 4-4 "${SHORT[@]}" --out seed4 || fail "run seed 4"
-cp seed4/epochs.csv "duplicated/$C/0000004-0000004.csv"
+cp seed4/epochs.csv "duplicated/$C/0000004-0000004.csv" && cp seed4/epochs.csv.seal "duplicated/$C/0000004-0000004.csv.seal"
 expect_merge_error duplicated 'merge S1/q_tmin0\.05: seed 4 appears twice' "an overlapping chunk"
 
 # Rows edited by hand break the chunk's seal (spec/algorithms.md O5): merge names the file.
 cp -r whole appended
 grep '^S1,q_tmin0.05,4,' "whole/$C/0000003-0000005.csv" >>"appended/$C/0000003-0000005.csv"
-expect_merge_error appended "merge S1/q_tmin0\.05: appended/$C/0000003-0000005.csv: no seal line at the end" \
+expect_merge_error appended "merge S1/q_tmin0\.05: appended/$C/0000003-0000005.csv: [0-9]+ lines before the seal, the seal says" \
   "a seed appended twice to its chunk"
 
 cp -r whole extra
 "$BIN" run --spec "$SPEC" --scenario S1 --agent q_tmin0.05 --seeds 20-20 "${SHORT[@]}" --out seed20 || fail "run seed 20"
-cp seed20/epochs.csv "extra/$C/0000020-0000020.csv"
+cp seed20/epochs.csv "extra/$C/0000020-0000020.csv" && cp seed20/epochs.csv.seal "extra/$C/0000020-0000020.csv.seal"
 expect_merge_error extra 'merge S1/q_tmin0\.05: seed 20 is outside the seed range 0-19' "an extra seed"
 expect_merge_error whole 'merge S1/q_tmin0\.05: seed 10 is outside the seed range 0-9' "a narrower --seeds" --seeds 0-9
 expect_merge_error whole 'merge S1/q_tmin0\.05: seed 20 is missing' "a wider --seeds" --seeds 0-20
 
 cp -r whole short
 head -n 85 "whole/$C/0000006-0000008.csv" >"short/$C/0000006-0000008.csv"
-expect_merge_error short "merge S1/q_tmin0\.05: short/$C/0000006-0000008.csv: no seal line at the end" "a chunk cut at a row"
+expect_merge_error short "merge S1/q_tmin0\.05: short/$C/0000006-0000008.csv: [0-9]+ lines before the seal, the seal says" "a chunk cut at a row"
 
 cp -r whole cut
-truncate -s -3 "cut/$C/0000006-0000008.csv"
+truncate -s -3 "cut/$C/0000006-0000008.csv.seal"
 expect_merge_error cut "merge S1/q_tmin0\.05: cut/$C/0000006-0000008.csv: cut short" "a chunk cut inside its seal"
 
 cp -r whole swapped

@@ -17,6 +17,7 @@
 #include "io/seal.hpp"
 #include "game/play.hpp"
 #include "io/number.hpp"
+#include "game/premises.hpp"
 #include "stats/descriptive.hpp"
 #include "stats/holm.hpp"
 #include "study/toml_fields.hpp"
@@ -102,6 +103,7 @@ GameClaimsFile loadGameClaims(const std::string& path, const GameSpec& game, con
     } else {
       t.fail(t.get("metric"), "metric must be \"recoordination\" or \"payoff\"");
     }
+    checkClaimPremises(g, game, t);
     f.claims.push_back(std::move(g));
   }
   return f;

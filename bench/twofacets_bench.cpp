@@ -40,8 +40,8 @@
 #include "maze/generate.hpp"
 #include "naive_loop.hpp"
 #include "run/plan.hpp"
-#include "study/robustness.hpp"
-#include "study/scale_plan.hpp"
+#include "studies/robustness/study.hpp"
+#include "studies/scale/plan.hpp"
 #include "run/runner.hpp"
 #include "run/sweep.hpp"
 

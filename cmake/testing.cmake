@@ -17,6 +17,7 @@ function(twofacets_add_test name label)
   endif()
   target_compile_definitions(${name} PRIVATE
     TWOFACETS_SPEC_DIR="${PROJECT_SOURCE_DIR}/spec"
+    TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce"
     TWOFACETS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -11,9 +11,9 @@
 #include "fuzz/targets.hpp"
 #include "fuzz/where.hpp"
 #include "run/plan.hpp"
-#include "study/cross.hpp"
-#include "study/mechanism_plan.hpp"
-#include "textbook/plan.hpp"
+#include "studies/cross/study.hpp"
+#include "studies/mechanism/plan.hpp"
+#include "studies/textbook/plan.hpp"
 
 namespace twofacets::fuzz {
 namespace {

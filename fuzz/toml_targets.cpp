@@ -12,12 +12,12 @@
 #include "fuzz/param_checks.hpp"
 #include "fuzz/targets.hpp"
 #include "fuzz/where.hpp"
-#include "game/game_spec.hpp"
+#include "studies/game/game_spec.hpp"
 #include "run/plan.hpp"
-#include "study/robustness_plan.hpp"
-#include "study/sensitivity_plan.hpp"
-#include "study/scale_plan.hpp"
-#include "study/stochastic_plan.hpp"
+#include "studies/robustness/plan.hpp"
+#include "studies/sensitivity/plan.hpp"
+#include "studies/scale/plan.hpp"
+#include "studies/stochastic/plan.hpp"
 
 namespace twofacets::fuzz {
 namespace {

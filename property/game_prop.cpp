@@ -9,7 +9,7 @@
 
 #include "core/rng.hpp"
 #include "explore/boltzmann.hpp"
-#include "game/metrics.hpp"
+#include "studies/game/metrics.hpp"
 
 namespace twofacets {
 namespace {

@@ -3,7 +3,7 @@
 # (scenario, agent whose floor the grid varies) the mean post-change steps per epoch over the
 # new maze's shortest path. `data` is fig/mechanism.csv (panel,x,y,value) and `panels`
 # fig/mechanism-panels.gp (npanels, nfloors, ngammas, ptitle[], the tics, claims_max), both from
-# `twofacets tex mechanism`; each cell is labelled with its value, so no colour bar is needed.
+# `twofacets mechanism tex`; each cell is labelled with its value, so no colour bar is needed.
 load dir.'/style.gp'
 load panels
 set terminal cairolatex pdf input colortext size 16cm,16cm

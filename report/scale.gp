@@ -1,6 +1,6 @@
 # The scale study (twofacets scale, spec/algorithms.md Y6): per agent of the figures plan, each
 # measure against the maze's side N, with its 95% band. `panels` is fig/scale-panels.gp from
-# `twofacets scale-tex`: n_S1, n_S2, labels_S1[], labels_S2[] and the datablocks $P1-$P6
+# `twofacets scale tex`: n_S1, n_S2, labels_S1[], labels_S2[] and the datablocks $P1-$P6
 # (side, then mean, low, high per agent): (a) S1 epochs after the change until re-adapted,
 # (b) S2 share of runs that stepped onto the opened cell, (c) S2 epochs until they did,
 # (d) S2 estimation error per step of the new path over the last 10 % of the epochs, (e) S1 and

@@ -1,6 +1,6 @@
 # The sensitivity study as a heat map: one row per claim (C1 on top), one column per reading
 # of the ambiguity register (the defaults first, the best combination last), coloured by the
-# verdict. `data` is fig/sensitivity.csv from `twofacets tex sensitivity` (1 reproduced,
+# verdict. `data` is fig/sensitivity.csv from `twofacets sensitivity tex` (1 reproduced,
 # 0 inconclusive, -1 not reproduced; headers LaTeX-escaped).
 load dir.'/style.gp'
 set terminal cairolatex pdf input colortext size 16cm,13cm

@@ -1,6 +1,6 @@
 # One panel of the redrawing of Sutton & Barto's Figures 8.4 and 8.5: the mean cumulative reward
 # (goals reached) against time steps for each agent, with its 95% band over seeds, from `data`,
-# the scenario's curves (written by `twofacets textbook-curves`:
+# the scenario's curves (written by `twofacets textbook run`:
 # scenario,agent,first_seed,last_seed,step,mean,low,high). The panel's agents, legends, budget and
 # change step come from the generated fig/<picture>.gp, loaded first:
 #   gnuplot -e "dir='...'; out='textbook-blocking-a.tex'; data='...'" textbook-blocking-a.gp report/textbook.gp

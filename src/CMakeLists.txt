@@ -1,36 +1,43 @@
-# twofacets::core, the library: everything the command line does is callable from here.
+# twofacets::core, the library: everything the command line does is callable from here. Its
+# folders by layer, lowest first; a folder includes only from those listed before it
+# (docs/architecture.md).
 add_library(twofacets_core
-  core/seed_range.cpp io/files.cpp io/seal.cpp io/folder_lock.cpp io/staged_files.cpp run/identity.cpp run/results_check.cpp run/run_folder.cpp run/verify.cpp
-  maze/maze.cpp maze/optimal.cpp maze/constraints.cpp
-  env/environment.cpp
-  explore/boltzmann.cpp explore/recency.cpp
-  detect/statistics.cpp detect/detector.cpp
-  detect/calibration.cpp
-  io/toml_file.cpp io/toml_table.cpp config/settings.cpp config/params.cpp config/spec.cpp
-  run/runner.cpp run/sweep.cpp run/output.cpp)
-target_sources(twofacets_core PRIVATE run/plan.cpp run/chunks.cpp run/sweep_job.cpp run/merge.cpp)
-add_library(twofacets::core ALIAS twofacets_core)
-target_sources(twofacets_core PRIVATE run/reference_runner.cpp  # the literal reading (tests/run/reference_runner_test)
-  learn/dyna_model.cpp run/steps_output.cpp)  # the textbook's learners and protocol (issue 14)
-target_sources(twofacets_core PRIVATE
+  # core: errors, random streams, threads, seed ranges; io: every file format and the disk's rules
+  core/seed_range.cpp
+  io/files.cpp io/seal.cpp io/folder_lock.cpp io/staged_files.cpp io/toml_file.cpp io/toml_table.cpp io/csv.cpp
+  io/csv_table.cpp io/latex.cpp io/register.cpp
+  # the mathematics: statistics, mazes, the environment, learners, exploration rules, the detector
   stats/descriptive.cpp stats/t_tests.cpp stats/rank_sum.cpp stats/mann_whitney.cpp stats/wilcoxon.cpp
   stats/holm.cpp stats/bootstrap.cpp stats/clopper_pearson.cpp stats/resampled_location.cpp stats/location_bootstrap.cpp
+  maze/maze.cpp maze/optimal.cpp maze/constraints.cpp maze/generate.cpp maze/slip_values.cpp
+  env/environment.cpp
+  learn/dyna_model.cpp
+  explore/boltzmann.cpp explore/recency.cpp
+  detect/statistics.cpp detect/detector.cpp detect/calibration.cpp
+  # the spec's files as parameters; runs, sweeps and their files; the claims engine
+  config/settings.cpp config/params.cpp config/spec.cpp
+  run/identity.cpp run/results_check.cpp run/run_folder.cpp run/verify.cpp run/runner.cpp run/sweep.cpp run/output.cpp
+  run/plan.cpp run/chunks.cpp run/sweep_job.cpp run/merge.cpp run/reference_runner.cpp run/steps_output.cpp
   claims/claim.cpp claims/claims_file.cpp claims/epochs_table.cpp claims/per_seed.cpp claims/significance.cpp
   claims/verdict.cpp claims/power.cpp claims/aa.cpp claims/parallel.cpp claims/evaluate.cpp claims/report.cpp
-  claims/curves.cpp claims/root_seed.cpp)
-target_sources(twofacets_core PRIVATE claims/steps_table.cpp)  # steps.csv read back (issue 14 item 3)
-target_sources(twofacets_core PRIVATE maze/generate.cpp
-  io/csv.cpp io/register.cpp study/toml_fields.cpp study/point.cpp study/sensitivity_plan.cpp
-  study/sensitivity.cpp study/robustness_plan.cpp study/statement_quotes.cpp study/robustness.cpp)  # issue 4 items 6-7
-target_sources(twofacets_core PRIVATE io/latex.cpp io/csv_table.cpp tex/claims_table.cpp tex/register_table.cpp
-  tex/figures.cpp tex/provenance.cpp tex/findings.cpp tex/studies.cpp tex/discussion.cpp)  # the generated report (issue 5)
-target_sources(twofacets_core PRIVATE study/mechanism_probe.cpp study/mechanism_plan.cpp study/mechanism_premises.cpp study/mechanism.cpp
-  tex/mechanism.cpp)  # the mechanism study (issue 13 item 3)
-target_sources(twofacets_core PRIVATE textbook/plan.cpp textbook/curves.cpp textbook/tex.cpp)  # the textbook's figures (issue 14 item 4)
-target_sources(twofacets_core PRIVATE study/cross.cpp)  # the cross-comparison (issue 14 item 3)
-target_sources(twofacets_core PRIVATE maze/slip_values.cpp study/stochastic_plan.cpp study/stochastic_premises.cpp study/stochastic.cpp
-  tex/stochastic.cpp)  # the stochastic mazes (issue 15 item 1)
-target_sources(twofacets_core PRIVATE game/game_spec.cpp game/premises.cpp game/play.cpp game/metrics.cpp game/study.cpp game/tex.cpp)  # the coordination game (issue 15 item 2)
+  claims/curves.cpp claims/root_seed.cpp claims/steps_table.cpp
+  # the report's parts that are not a study's: figures, claims tables, register, provenance, discussion
+  tex/claims_table.cpp tex/register_table.cpp tex/figures.cpp tex/provenance.cpp tex/findings.cpp tex/discussion.cpp
+  # the studies: the shared point machinery, then one folder per study (docs/adding-a-study.md)
+  studies/plan_fields.cpp studies/point.cpp studies/study.cpp studies/registry.cpp
+  studies/sensitivity/plan.cpp studies/sensitivity/study.cpp studies/sensitivity/tex.cpp studies/sensitivity/entry.cpp
+  studies/robustness/plan.cpp studies/robustness/statement_quotes.cpp studies/robustness/study.cpp
+  studies/robustness/tex.cpp studies/robustness/entry.cpp
+  studies/mechanism/plan.cpp studies/mechanism/premises.cpp studies/mechanism/probe.cpp studies/mechanism/study.cpp
+  studies/mechanism/tex.cpp studies/mechanism/entry.cpp
+  studies/textbook/plan.cpp studies/textbook/curves.cpp studies/textbook/tex.cpp studies/textbook/entry.cpp
+  studies/cross/study.cpp studies/cross/entry.cpp
+  studies/stochastic/plan.cpp studies/stochastic/premises.cpp studies/stochastic/study.cpp studies/stochastic/tex.cpp
+  studies/stochastic/entry.cpp
+  studies/game/game_spec.cpp studies/game/premises.cpp studies/game/play.cpp studies/game/metrics.cpp
+  studies/game/study.cpp studies/game/tex.cpp studies/game/entry.cpp
+  studies/scale/plan.cpp studies/scale/study.cpp studies/scale/tex.cpp studies/scale/entry.cpp)
+add_library(twofacets::core ALIAS twofacets_core)
 add_dependencies(twofacets_core twofacets_version_info)
 target_compile_features(twofacets_core PUBLIC cxx_std_20)
 target_include_directories(twofacets_core PUBLIC
@@ -41,19 +48,10 @@ target_link_libraries(twofacets_core
   PUBLIC twofacets::pcg toml11::toml11 Boost::headers
   PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads Eigen3::Eigen twofacets::warnings)
 
-add_executable(twofacets cli/main.cpp cli/run_command.cpp cli/maze_command.cpp)
-target_sources(twofacets PRIVATE cli/calibrate_command.cpp)
-target_sources(twofacets PRIVATE cli/sweep_command.cpp cli/merge_command.cpp)
-target_sources(twofacets PRIVATE cli/claims_command.cpp cli/aa_command.cpp cli/curves_command.cpp)
-target_sources(twofacets PRIVATE cli/cross_command.cpp)  # issue 14 item 3
-target_sources(twofacets PRIVATE cli/sensitivity_command.cpp cli/robustness_command.cpp cli/mazes_command.cpp)
-target_sources(twofacets PRIVATE cli/tex_command.cpp cli/verify_command.cpp)
-target_sources(twofacets PRIVATE cli/mechanism_command.cpp)
-target_sources(twofacets PRIVATE cli/stochastic_command.cpp)  # issue 15 item 1
-target_sources(twofacets PRIVATE cli/textbook_command.cpp)  # issue 14 item 4
-target_sources(twofacets PRIVATE cli/game_command.cpp)  # issue 15 item 2
-target_sources(twofacets PRIVATE cli/common_flags.cpp)  # the flags several commands share
+# The command line: one file per command, and one for every study of the registry.
+add_executable(twofacets cli/main.cpp cli/common_flags.cpp
+  cli/run_command.cpp cli/maze_command.cpp cli/mazes_command.cpp cli/calibrate_command.cpp cli/sweep_command.cpp
+  cli/merge_command.cpp cli/claims_command.cpp cli/aa_command.cpp cli/curves_command.cpp cli/tex_command.cpp
+  cli/verify_command.cpp cli/study_command.cpp)
 target_link_libraries(twofacets PRIVATE twofacets::core CLI11::CLI11 twofacets::warnings)
 set_target_properties(twofacets PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_sources(twofacets_core PRIVATE study/scale_plan.cpp study/scale.cpp)  # the scale study (issue 15 item 3)
-target_sources(twofacets PRIVATE cli/scale_command.cpp)  # issue 15 item 3

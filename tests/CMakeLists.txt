@@ -4,10 +4,17 @@
 # integrity of intermediate files), report (the PDF). Test data: tests/data (golden traces,
 # fuzz regressions, the claims engine's synthetic results and claims files, small plans).
 
-# twofacets_area_tests(AREA LABEL SUITE...): AREA/SUITE_test.cpp as the executable SUITE_test.
+# twofacets_area_tests(AREA LABEL SUITE...): AREA/SUITE_test.cpp, the test of src/AREA/SUITE.cpp
+# (the mirrored path), as the executable SUITE_test, or AREA_SUITE_test with '/' as '_' for an
+# area of several levels (studies/mechanism/study_test.cpp: studies_mechanism_study_test).
 function(twofacets_area_tests area label)
   foreach(suite IN LISTS ARGN)
-    twofacets_add_test(${suite}_test ${label} ${area}/${suite}_test.cpp)
+    if(area MATCHES "/")
+      string(REPLACE "/" "_" prefix "${area}")
+      twofacets_add_test(${prefix}_${suite}_test ${label} ${area}/${suite}_test.cpp)
+    else()
+      twofacets_add_test(${suite}_test ${label} ${area}/${suite}_test.cpp)
+    endif()
   endforeach()
 endfunction()
 
@@ -26,12 +33,15 @@ twofacets_area_tests(learn unit dyna_model planning_bonus)
 twofacets_area_tests(detect unit detector statistics)
 twofacets_area_tests(config unit settings params spec_register)
 twofacets_area_tests(run unit runner sweep output golden reference_runner)
-twofacets_area_tests(study unit study mechanism_probe mechanism cross)
 twofacets_area_tests(report unit discussion)  # the Discussion's facets (tex/discussion.hpp)
-target_compile_definitions(mechanism_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
-twofacets_area_tests(study unit stochastic)  # Y5 (issue 15 item 1)
-target_compile_definitions(stochastic_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
-foreach(suite IN ITEMS seal staged_files output study)
+# The studies (src/studies): the point machinery, and each study's folder.
+twofacets_area_tests(studies unit point)
+twofacets_area_tests(studies/mechanism unit probe study)
+twofacets_area_tests(studies/stochastic unit study)  # Y5 (issue 15 item 1)
+twofacets_area_tests(studies/cross unit study)
+twofacets_area_tests(studies/scale unit study)
+twofacets_area_tests(studies/game unit game_spec play study)
+foreach(suite IN ITEMS seal staged_files output point)
   target_link_libraries(${suite}_test PRIVATE nlohmann_json::nlohmann_json)  # sealed manifests
 endforeach()
 
@@ -53,8 +63,6 @@ target_link_libraries(claims_test PRIVATE nlohmann_json::nlohmann_json)
 # pairs, 20 seeds, 3 seeds a chunk) or the figures' plan with its test_seeds.
 foreach(suite IN ITEMS chunks plan sweep_merge studies)
   twofacets_add_test(reproduce_${suite}_test reproduce reproduce/${suite}_test.cpp)
-  target_compile_definitions(reproduce_${suite}_test PRIVATE
-    TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
 endforeach()
 target_link_libraries(reproduce_sweep_merge_test PRIVATE nlohmann_json::nlohmann_json)
 
@@ -105,17 +113,12 @@ twofacets_script_test(report_pdf_test report 900 report/report_test.sh ${PROJECT
 # per-run measures and bands (Y6), the plan's refusals; the study end to end and the command
 # line's refusals on its small set (label reproduce).
 twofacets_area_tests(maze unit scale_generate)
-twofacets_area_tests(study unit scale)
-target_compile_definitions(scale_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
 twofacets_script_test(reproduce_scale_test reproduce 600 reproduce/scale_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 twofacets_script_test(scale_cli_test unit 120 cli/scale_cli_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 # A25-A27 name keys of reproduce/scale.toml (tests/config/spec_register_test.cpp).
-target_compile_definitions(spec_register_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
 # The coordination game (issue 15 item 2): W1-W9, B1 and X1-X3 generalised to an action count,
 # the refusals of bad game data (exit 2, one line, nothing written) and the study end to end on
 # the plan's test_seeds.
-twofacets_area_tests(game unit game_spec game_play game_study)
-target_compile_definitions(game_study_test PRIVATE TWOFACETS_REPRODUCE_DIR="${PROJECT_SOURCE_DIR}/reproduce")
 twofacets_area_tests(explore unit boltzmann_actions recency_actions)
 twofacets_script_test(game_cli_test unit 120 cli/game_cli_test.sh $<TARGET_FILE:twofacets> ${spec})
 twofacets_script_test(reproduce_game_test reproduce 300 reproduce/game_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro})

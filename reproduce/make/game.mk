@@ -8,11 +8,11 @@ GAME_PANELS := game-a game-b
 GAME_FILES  := $(GAME_DIR)/rounds.csv $(GAME_DIR)/seeds.csv $(GAME_DIR)/claims.csv $(GAME_DIR)/manifest.json
 
 $(GAME_FILES) &: $(BIN) $(GAME_PLAN) $(GAME_SPEC) $(SPEC_COMMON) $(wildcard spec/agents/*.toml)
-	$(BIN) game --plan $(GAME_PLAN) --out $(GAME_DIR) --replace $(STUDY_FLAGS) --power-replicates $(POWER_REPLICATES)
+	$(BIN) game run --plan $(GAME_PLAN) --out $(GAME_DIR) --replace $(STUDY_FLAGS) --power-replicates $(POWER_REPLICATES)
 
 GAME_TEX := $(GEN)/game.tex $(GEN)/game-claims-table.tex $(GAME_PANELS:%=$(FIG)/%.gp)
 $(GAME_TEX) &: $(GAME_FILES) $(GAME_PLAN) report/legends.toml $(BIN)
-	$(BIN) game-tex --plan $(GAME_PLAN) --legends report/legends.toml --results $(GAME_DIR) --out $(GEN)
+	$(BIN) game tex --plan $(GAME_PLAN) --legends report/legends.toml --study $(GAME_DIR) --out $(GEN)
 
 define GAME_PANEL_RULE
 $(FIG)/$(1).tex: $(FIG)/$(1).gp report/game.gp $(STYLE) $(GAME_DIR)/rounds.csv

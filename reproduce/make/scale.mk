@@ -11,11 +11,11 @@ SCALE_FLAGS := $(if $(filter test,$(STUDY_SEEDS)),--seeds test) --threads $(JOBS
 # changed, so the old points are stale and the folder starts empty (as for the other studies).
 $(SCALE_DIR)/summary.csv $(SCALE_DIR)/claims.csv &: $(BIN) $(SCALE_PLAN) $(PLAN) $(CLAIMS) $(SPEC_ALL) spec/mazes/generator.toml
 	rm -rf $(SCALE_DIR)
-	$(BIN) scale --plan $(SCALE_PLAN) --figures $(PLAN) --claims $(CLAIMS) --out $(SCALE_DIR) $(SCALE_FLAGS)
+	$(BIN) scale run --plan $(SCALE_PLAN) --figures $(PLAN) --claims $(CLAIMS) --out $(SCALE_DIR) $(SCALE_FLAGS)
 
 $(GEN)/scale.tex $(GEN)/scale-table.tex $(FIG)/scale-panels.gp &: $(SCALE_DIR)/summary.csv $(SCALE_DIR)/claims.csv \
     $(SCALE_PLAN) $(PLAN) report/legends.toml $(BIN)
-	$(BIN) scale-tex --plan $(SCALE_PLAN) --study $(SCALE_DIR) --figures $(PLAN) --legends report/legends.toml --out $(GEN)
+	$(BIN) scale tex --plan $(SCALE_PLAN) --study $(SCALE_DIR) --figures $(PLAN) --legends report/legends.toml --out $(GEN)
 
 # The panels file holds the data (from the sealed summary.csv, which scale-tex checked).
 $(FIG)/plot-scale.tex: $(FIG)/scale-panels.gp report/scale.gp $(STYLE)

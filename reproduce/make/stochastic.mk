@@ -10,10 +10,10 @@ STOCH_SCENARIOS := S1 S2
 
 $(STOCH_DIR)/table.csv $(STOCH_DIR)/verdicts.csv $(STOCH_DIR)/alarms.csv $(STOCH_DIR)/curves.csv &: $(BIN) $(STOCH_PLAN) $(PLAN) $(CLAIMS) $(SPEC_ALL)
 	rm -rf $(STOCH_DIR)
-	$(BIN) stochastic --plan $(STOCH_PLAN) --figures $(PLAN) --claims $(CLAIMS) --out $(STOCH_DIR) $(STUDY_FLAGS)
+	$(BIN) stochastic run --plan $(STOCH_PLAN) --figures $(PLAN) --claims $(CLAIMS) --out $(STOCH_DIR) $(STUDY_FLAGS)
 
 $(GEN)/stochastic.tex $(GEN)/stochastic-verdicts.tex $(GEN)/stochastic-alarms.tex &: $(STOCH_DIR)/table.csv $(STOCH_DIR)/verdicts.csv $(STOCH_DIR)/alarms.csv $(BIN)
-	$(BIN) tex stochastic --study $(STOCH_DIR) --out $(GEN)
+	$(BIN) stochastic tex --study $(STOCH_DIR) --out $(GEN)
 
 $(FIG)/plot-stochastic.tex: $(STOCH_DIR)/curves.csv report/stochastic.gp $(STYLE) report/legends.toml
 	$(VERIFY) $(STOCH_DIR)/curves.csv

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One task of the job array: shard $SLURM_ARRAY_TASK_ID of N of a sweep or a study.
 #   sbatch --array=0-$((N-1)) reproduce/slurm/shard.sbatch N TWOFACETS COMMAND ARGS...
-# COMMAND is `sweep` or a study command (sensitivity, robustness, mechanism, ...). N is given,
+# COMMAND is `sweep` or a study's run (sensitivity run, robustness run, ...). N is given,
 # not read from $SLURM_ARRAY_TASK_COUNT, so that resubmitting some indices (--array=3,7) still
 # runs shard 3 of N. The task's threads are its CPUs unless ARGS sets --threads. Each task is
 # resumable (reproduce/README.md, spec/algorithms.md O8, O11): killed by the scheduler, it

@@ -4,7 +4,7 @@
 #   reproduce/slurm/submit.sh [options] -- COMMAND ARGS...
 #     COMMAND ARGS  a `twofacets` command as it runs on one machine, without --shard:
 #                   sweep --plan reproduce/figures.toml --out results
-#                   sensitivity --plan reproduce/sensitivity.toml --figures reproduce/figures.toml \
+#                   sensitivity run --plan reproduce/sensitivity.toml --figures reproduce/figures.toml \
 #                     --claims spec/claims.toml --out results/sensitivity
 #   --shards N         array tasks, 1-4000000 (default 8); resubmit with the same N (README.md, "Running on a cluster")
 #   --cpus C           CPUs per task, 1-1024, the --threads of each task unless ARGS sets it (default 2)
@@ -89,9 +89,12 @@ read -r -a claims_words <<<"$claims_flags" || true
 [ -f "$bin" ] && [ -x "$bin" ] || bad "--bin $bin: not an executable file (build it, or give --bin)"
 command=$1
 case $command in -*) bad "$command: the command goes first after -- (sweep or a study command)" ;; esac
-# A command that shards says so in its help; `run`, `claims`, a typo cannot be split in tasks.
-help=$("$bin" "$command" --help 2>/dev/null) || bad "$command: not a twofacets command ($bin $command --help fails)"
-grep -q -- '--shard' <<<"$help" || bad "$command: does not take --shard (sweep or a study command: sensitivity, robustness, mechanism, stochastic, scale)"
+# A command that shards says so in its help; `run`, `claims`, a typo cannot be split in tasks. A
+# study's is `STUDY run` (twofacets sensitivity run ...).
+words=("$command")
+[ "$command" != sweep ] && [ "${2-}" = run ] && words+=(run)
+help=$("$bin" "${words[@]}" --help 2>/dev/null) || bad "${words[*]}: not a twofacets command ($bin ${words[*]} --help fails)"
+grep -q -- '--shard' <<<"$help" || bad "${words[*]}: does not take --shard (sweep, or a study's run: sensitivity run, robustness run, mechanism run, stochastic run, scale run)"
 if [ "$command" != sweep ] && [ -n "$claims_given" ]; then
   bad "--claims and --claims-flags are for a sweep's finishing claims; a study takes --claims in its own arguments"
 fi

@@ -93,7 +93,7 @@ Evaluation evaluateClaims(const ClaimsFile& file, TableCache& cache, const Evalu
 
 // The family step: Holm's adjustment of the unadjusted p-values within each Claim::family (in
 // the results' order) and the verdicts from the adjusted values. evaluateClaims ends with it;
-// a study that builds its claims' groups itself (src/study/scale) calls it the same way.
+// a study that builds its claims' groups itself (src/studies/scale) calls it the same way.
 void adjustWithinFamilies(std::vector<ClaimResult>& results, const Family& family);
 
 // One claim without the family step (pAdjusted = p, verdict from it); used by evaluateClaims.

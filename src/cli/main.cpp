@@ -10,7 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
-#include "study/shard.hpp"
+#include "studies/shard.hpp"
 #include "twofacets/version_info.hpp"
 
 namespace {
@@ -52,20 +52,10 @@ int dispatch(int argc, char** argv) {
   cli::Action claimsAction = cli::addClaims(app);
   cli::Action aaAction = cli::addAa(app);
   cli::Action curvesAction = cli::addCurves(app);
-  cli::Action sensitivity = cli::addSensitivity(app, args);
-  cli::Action robustness = cli::addRobustness(app, args);
-  cli::Action mechanism = cli::addMechanism(app, args);
-  cli::Action stochastic = cli::addStochastic(app, args);
-  cli::Action crossAction = cli::addCross(app);
-  cli::Action textbookPlan = cli::addTextbookPlan(app);
-  cli::Action textbookCurves = cli::addTextbookCurves(app);
-  cli::Action textbookTex = cli::addTextbookTex(app);
   cli::Action texAction = cli::addTex(app);
   cli::Action verifyAction = cli::addVerify(app);
-  cli::Action scale = cli::addScale(app, args);
-  cli::Action scaleTex = cli::addScaleTex(app);
-  cli::Action gameAction = cli::addGame(app, args);  // issue 15 item 2
-  cli::Action gameTex = cli::addGameTex(app);
+  cli::Action studies = cli::addStudies(app, args);  // twofacets <study> run|tex|plan, from the registry
+  cli::Action studiesList = cli::addStudiesList(app);
   cli::refuseEmptyValues(app);
   try {
     app.parse(argc, argv);
@@ -88,20 +78,10 @@ int dispatch(int argc, char** argv) {
   if (app.got_subcommand("claims")) return claimsAction();
   if (app.got_subcommand("aa")) return aaAction();
   if (app.got_subcommand("curves")) return curvesAction();
-  if (app.got_subcommand("sensitivity")) return sensitivity();
-  if (app.got_subcommand("robustness")) return robustness();
-  if (app.got_subcommand("mechanism")) return mechanism();
-  if (app.got_subcommand("stochastic")) return stochastic();
-  if (app.got_subcommand("cross")) return crossAction();
-  if (app.got_subcommand("textbook-plan")) return textbookPlan();
-  if (app.got_subcommand("textbook-curves")) return textbookCurves();
-  if (app.got_subcommand("textbook-tex")) return textbookTex();
   if (app.got_subcommand("tex")) return texAction();
   if (app.got_subcommand("verify")) return verifyAction();
-  if (app.got_subcommand("scale")) return scale();
-  if (app.got_subcommand("scale-tex")) return scaleTex();
-  if (app.got_subcommand("game")) return gameAction();
-  if (app.got_subcommand("game-tex")) return gameTex();
+  if (app.got_subcommand("studies")) return studiesList();
+  if (const int status = studies(); status >= 0) return status;
   return 2;
 }
 

@@ -6,7 +6,7 @@
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
 #include "io/staged_files.hpp"
-#include "study/robustness.hpp"
+#include "studies/robustness/study.hpp"
 
 namespace twofacets::cli {
 namespace {

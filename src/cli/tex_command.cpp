@@ -18,11 +18,8 @@
 #include "tex/figures.hpp"
 #include "tex/findings.hpp"
 #include "io/latex.hpp"
-#include "tex/mechanism.hpp"
-#include "tex/stochastic.hpp"
 #include "tex/provenance.hpp"
 #include "tex/register_table.hpp"
-#include "tex/studies.hpp"
 
 namespace twofacets::cli {
 
@@ -75,20 +72,6 @@ Action addTex(CLI::App& app) {
   addResultsFlag(find, o->results);
   find->add_option("--calibration", o->calibration, "Concatenated `twofacets calibrate` CSV")->required();
   outOption(find);
-  auto* sens = cmd->add_subcommand("sensitivity", "sensitivity.tex, sensitivity-table.tex, sensitivity-confirm.tex, fig/sensitivity.csv");
-  sens->add_option("--study", o->study, "Output folder of `twofacets sensitivity`")->required();
-  outOption(sens);
-  auto* rob = cmd->add_subcommand("robustness", "robustness.tex from a robustness study's shares.csv");
-  rob->add_option("--study", o->study, "Output folder of `twofacets robustness`")->required();
-  outOption(rob);
-  auto* mech = cmd->add_subcommand("mechanism", "mechanism.tex, fig/mechanism.csv, fig/mechanism-panels.gp");
-  mech->add_option("--study", o->study, "Output folder of `twofacets mechanism`")->required();
-  outOption(mech);
-
-  auto* slip = cmd->add_subcommand("stochastic", "stochastic.tex, stochastic-verdicts.tex, stochastic-alarms.tex");
-  slip->add_option("--study", o->study, "Output folder of `twofacets stochastic`")->required();
-  outOption(slip);
-
   auto* disc = cmd->add_subcommand("discussion", "discussion.tex, discussion-table.tex: the claims by facet of the thesis");
   disc->add_option("--facets", o->facets, "Facets file (report/facets.toml)")->required();
   disc->add_option("--verdicts", o->verdicts, "Verdicts CSV written by `twofacets claims`")->required();
@@ -135,39 +118,6 @@ Action addTex(CLI::App& app) {
     } else if (find->parsed()) {
       files["findings.tex"] =
           tex::findingsTex(o->findings, o->results) + tex::calibrationTex(o->calibration);
-    } else if (sens->parsed()) {
-      const auto t = tex::sensitivityTex(twofacets::readCsvTable(o->study + "/readings.csv"),
-                                         twofacets::readCsvTable(o->study + "/table.csv"));
-      files["sensitivity.tex"] = withHeader("Sensitivity study", o->study, t.defs);
-      files["sensitivity-table.tex"] = withHeader("Rows: readings", o->study + "/readings.csv", t.table);
-      const auto c = tex::confirmTex(twofacets::readCsvTable(o->study + "/confirm.csv"),
-                                     twofacets::readCsvTable(o->study + "/confirm-verdicts.csv"));
-      files["sensitivity-confirm.tex"] = withHeader("Rows: readings confirmed on fresh seeds (Y1a)",
-                                                    o->study + "/confirm.csv", c.table);
-      files["sensitivity.tex"] += c.defs;
-      // gnuplot reads it; the Makefile verifies it first, like every table the figures read.
-      InputsHash inputs;
-      inputs.add("format", "twofacets tex sensitivity v1");
-      for (const char* table : {"/readings.csv", "/table.csv"}) inputs.add("table_sha256", sha256File(o->study + table));
-      files["fig/sensitivity.csv"] = sealCsv(t.heatmap, inputs.hex());
-    } else if (mech->parsed()) {
-      const auto t = tex::mechanismTex(twofacets::readCsvTable(o->study + "/grid.csv"), twofacets::readCsvTable(o->study + "/pairs.csv"));
-      files["mechanism.tex"] = withHeader("Mechanism study", o->study, t.defs);
-      InputsHash inputs;  // gnuplot reads it; the Makefile verifies it first
-      inputs.add("format", "twofacets tex mechanism v1");
-      for (const char* table : {"/grid.csv", "/pairs.csv"}) inputs.add("table_sha256", sha256File(o->study + table));
-      files["fig/mechanism.csv"] = sealCsv(t.heatmap, inputs.hex());
-      files["fig/mechanism-panels.gp"] = t.panels;
-    } else if (slip->parsed()) {
-      const auto t = tex::stochasticTex(twofacets::readCsvTable(o->study + "/table.csv"),
-                                        twofacets::readCsvTable(o->study + "/verdicts.csv"),
-                                        twofacets::readCsvTable(o->study + "/alarms.csv"));
-      files["stochastic.tex"] = withHeader("Stochastic mazes", o->study, t.defs);
-      files["stochastic-verdicts.tex"] = withHeader("Rows: verdicts at each slip", o->study + "/verdicts.csv", t.verdicts);
-      files["stochastic-alarms.tex"] = withHeader("Rows: false alarms", o->study + "/alarms.csv", t.alarms);
-    } else if (rob->parsed()) {
-      files["robustness.tex"] =
-          withHeader("Robustness study", o->study, tex::robustnessTex(twofacets::readCsvTable(o->study + "/shares.csv")));
     }
     if (disc->parsed()) {
       std::optional<twofacets::CsvTable> confirm, shares;

@@ -9,7 +9,7 @@
 
 #include "claims/claim.hpp"
 #include "io/folder_lock.hpp"
-#include "study/point.hpp"
+#include "studies/point.hpp"
 
 namespace twofacets::study {
 

@@ -1,4 +1,4 @@
-#include "study/toml_fields.hpp"
+#include "studies/plan_fields.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "study/point.hpp"
+#include "studies/point.hpp"
 
 #include "io/json_seal.hpp"
 #include "io/seal.hpp"
@@ -22,8 +22,8 @@
 #include "run/identity.hpp"
 #include "run/output.hpp"
 #include "io/csv_table.hpp"
-#include "study/manifest.hpp"
-#include "study/shard.hpp"
+#include "studies/manifest.hpp"
+#include "studies/shard.hpp"
 #include "io/manifest.hpp"
 
 namespace twofacets::study {

@@ -16,7 +16,7 @@
 #include "config/spec.hpp"
 #include "run/plan.hpp"
 #include "run/sweep.hpp"
-#include "study/shard.hpp"
+#include "studies/shard.hpp"
 
 namespace twofacets::study {
 

@@ -157,7 +157,7 @@ input_error sweep_threads "--threads 100000: must be from 0 to 1024" sweep --pla
 input_error claims_threads "--threads 5000: must be from 0 to 1024" claims --results "$tmp/none" --out "$tmp/c.csv" --threads 5000
 input_error aa_threads "--threads 5000: must be from 0 to 1024" aa --results "$tmp/none" --out "$tmp/aa.csv" --threads 5000
 input_error curves_threads "--threads 5000: must be from 0 to 1024" curves --results "$tmp/none" --out "$tmp/cu" --threads 5000
-input_error study_threads "--threads 5000: must be from 0 to 1024" sensitivity --plan "$tmp/none.toml" \
+input_error study_threads "--threads 5000: must be from 0 to 1024" sensitivity run --plan "$tmp/none.toml" \
   --figures "$spec/../reproduce/figures.toml" --claims "$spec/claims.toml" --out "$tmp/st" --threads 5000
 "$bin" run --help | grep -q -- "--threads.*0 to 1024" || fail "run --help does not give the --threads bound"
 "$bin" sweep --help | grep -q -- "--threads.*0 to 1024" || fail "sweep --help does not give the --threads bound"
@@ -204,7 +204,7 @@ echo "$out" | grep -q '^calibrated,0.05,10,10,' || fail "calibrate --window 010 
 # --- Issue 17: no value stands for a default silently -------------------------------------
 input_error calibrate_memory_zero "--memory 0: must be a whole number from 1 to 1024" \
   calibrate --alpha 0.05 --window 3 --trials 10 --memory 0
-input_error robustness_triples_zero "--triples 0: must be >= 1" robustness --plan "$tmp/none.toml" \
+input_error robustness_triples_zero "--triples 0: must be >= 1" robustness run --plan "$tmp/none.toml" \
   --figures "$tmp/none.toml" --claims "$tmp/none.toml" --out "$tmp/rob" --triples 0
 input_error sweep_stop_zero "--stop-after-chunks: must be >= 1" sweep --plan "$tmp/none.toml" --out "$tmp/sw" \
   --stop-after-chunks 0

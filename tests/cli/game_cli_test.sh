@@ -27,7 +27,7 @@ open(path, "w").write(text.replace(a, b, 1))
 PY
   sed -e 's#\.\./spec/games/##' "$repro/game.toml" > "$dir/game.toml"
   local err rc
-  err=$("$bin" game --plan "$dir/game.toml" --out "$dir/out" --seeds 0-1 2>&1 >/dev/null); rc=$?
+  err=$("$bin" game run --plan "$dir/game.toml" --out "$dir/out" --seeds 0-1 2>&1 >/dev/null); rc=$?
   [ "$rc" -eq 2 ] || fail "$name: exit $rc, expected 2 ($err)"
   [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] || fail "$name: not one line: $err"
   case "$err" in
@@ -62,12 +62,12 @@ refused basis 'basis = "action"' 'basis = "outcome"' 21
 # The good plan runs (2 seeds) and writes its four files, sealed; a second run into the same
 # folder is refused unless --replace.
 out="$tmp/good"
-"$bin" game --plan "$repro/game.toml" --out "$out" --seeds 0-1 --power-replicates 20 \
+"$bin" game run --plan "$repro/game.toml" --out "$out" --seeds 0-1 --power-replicates 20 \
   || fail "the project's plan did not run"
 for f in rounds.csv seeds.csv claims.csv manifest.json; do [ -s "$out/$f" ] || fail "missing $f"; done
 "$bin" verify "$out/rounds.csv" "$out/seeds.csv" "$out/claims.csv" >/dev/null || fail "verify refused the study's files"
-err=$("$bin" game --plan "$repro/game.toml" --out "$out" --seeds 0-1 2>&1 >/dev/null); rc=$?
+err=$("$bin" game run --plan "$repro/game.toml" --out "$out" --seeds 0-1 2>&1 >/dev/null); rc=$?
 [ "$rc" -eq 2 ] || fail "a second run into the folder: exit $rc ($err)"
-err=$("$bin" game --plan "$repro/game.toml" --out "$tmp/s" --seeds 3 2>&1 >/dev/null); rc=$?
+err=$("$bin" game run --plan "$repro/game.toml" --out "$tmp/s" --seeds 3 2>&1 >/dev/null); rc=$?
 [ "$rc" -eq 2 ] || fail "one seed: exit $rc, expected 2 ($err)"
 finish

@@ -9,7 +9,7 @@ set -u
 source "$(dirname "$0")/../reproduce/study_script_lib.sh"
 
 PLAN=$DATA/plans/tiny_scale.toml
-scale() { "$BIN" scale --plan "$PLAN" --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" "$@"; }
+scale() { "$BIN" scale run --plan "$PLAN" --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" "$@"; }
 "$BIN" maze generate --size 15 --count 2 --seed 1 --out g --spec "$SPEC" 2>/dev/null || fail "maze generate --size 15"
 "$BIN" maze check-triple g/1 | grep -q 'S1 (M5) and S2 (M6) hold' && ok "check-triple passes a generated triple" ||
   fail "check-triple g/1"
@@ -29,21 +29,21 @@ done
 expect_error 'only --seeds test' "scale --seeds 0-3" scale --out x1 --seeds 0-3
 sed 's/^side = 15/side = 16/' "$PLAN" >bad_side.toml
 expect_error 'bad_side.toml:[0-9]+:[0-9]+: .*maze side 16 must be odd' "a bad side in the plan" \
-  "$BIN" scale --plan bad_side.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out x2
+  "$BIN" scale run --plan bad_side.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out x2
 sed 's/^measure = "shortcut_epochs"/measure = "readapt_epochs"/' "$PLAN" >bad_measure.toml
 expect_error 'bad_measure.toml:[0-9]+:[0-9]+: .*changes to M3' "a measure of the other scenario" \
-  "$BIN" scale --plan bad_measure.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out x3
+  "$BIN" scale run --plan bad_measure.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out x3
 # A claim needs 2 runs an agent at each of its sides: one test seed on one triple is refused when
 # the plan is read, before any point is computed (issue 23).
 sed 's/^test_seeds = "0-1"/test_seeds = "1-1"/' "$PLAN" >one_seed.toml
 expect_error 'one_seed.toml:[0-9]+:[0-9]+: side 15 gives claim .* one run of each agent under test_seeds' \
-  "one test seed" "$BIN" scale --plan one_seed.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" \
+  "one test seed" "$BIN" scale run --plan one_seed.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" \
   --spec "$SPEC" --out x4 --seeds test
 # A claim comparing an agent with itself (issue 23).
 sed 's/^agents = \["rbe", "dae"\]/agents = ["rbe", "rbe"]/' "$PLAN" >self.toml
 grep -q 'agents = \["rbe", "rbe"\]' self.toml || fail "self.toml: the edit did not apply"
 expect_error 'self.toml:[0-9]+:[0-9]+: a claim compares two different agents' "a claim of rbe against rbe" \
-  "$BIN" scale --plan self.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out x5 --seeds test
+  "$BIN" scale run --plan self.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out x5 --seeds test
 for x in x1 x2 x3 x4 x5; do [ -e $x ] && fail "a refused study wrote $x"; done
 
 

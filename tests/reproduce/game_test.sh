@@ -12,8 +12,8 @@ trap 'rm -rf "$tmp"' EXIT
 failures=0
 fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
 
-"$bin" game --plan "$repro/game.toml" --out "$tmp/a" --seeds test --threads 1 --power-replicates 50 || fail "game, 1 thread"
-"$bin" game --plan "$repro/game.toml" --out "$tmp/b" --seeds test --threads 2 --power-replicates 50 || fail "game, 2 threads"
+"$bin" game run --plan "$repro/game.toml" --out "$tmp/a" --seeds test --threads 1 --power-replicates 50 || fail "game, 1 thread"
+"$bin" game run --plan "$repro/game.toml" --out "$tmp/b" --seeds test --threads 2 --power-replicates 50 || fail "game, 2 threads"
 for f in rounds.csv seeds.csv claims.csv; do
   cmp -s "$tmp/a/$f" "$tmp/b/$f" || fail "$f differs between 1 and 2 threads"
 done
@@ -27,7 +27,7 @@ awk -F, 'NR > 1 && !/^#/ { if ($4 > $3 + 1e-12 || $3 > $5 + 1e-12) bad = 1; r = 
          END { exit bad }' "$tmp/a/rounds.csv" || fail "a band or share in rounds.csv is wrong"
 
 mkdir -p "$tmp/gen"
-"$bin" game-tex --plan "$repro/game.toml" --legends "$repro/../report/legends.toml" --results "$tmp/a" --out "$tmp/gen" \
+"$bin" game tex --plan "$repro/game.toml" --legends "$repro/../report/legends.toml" --study "$tmp/a" --out "$tmp/gen" \
   || fail "game-tex"
 for f in game.tex game-claims-table.tex fig/game-a.gp fig/game-b.gp; do [ -s "$tmp/gen/$f" ] || fail "game-tex did not write $f"; done
 for key in G1-verdict G2-verdict G3-verdict dae-recoord q_tmin0.05-recoord rbe-payoff1 seedcount; do
@@ -37,7 +37,7 @@ done
 
 # One digit of seeds.csv changed: game-tex refuses, exit 2, one line.
 sed -i '3s/,0,/,1,/' "$tmp/b/seeds.csv"
-err=$("$bin" game-tex --plan "$repro/game.toml" --legends "$repro/../report/legends.toml" --results "$tmp/b" --out "$tmp/gen2" 2>&1 >/dev/null)
+err=$("$bin" game tex --plan "$repro/game.toml" --legends "$repro/../report/legends.toml" --study "$tmp/b" --out "$tmp/gen2" 2>&1 >/dev/null)
 rc=$?
 [ "$rc" -eq 2 ] || fail "damaged seeds.csv: exit $rc, expected 2 ($err)"
 [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] || fail "damaged seeds.csv: not one line: $err"

@@ -10,7 +10,7 @@ source "$(dirname "$0")/study_script_lib.sh"
 
 PLAN=$DATA/plans/tiny_mechanism.toml
 COMMON=(--figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC")
-mech() { "$BIN" mechanism --plan "$PLAN" "${COMMON[@]}" --seeds 0-4 "$@"; }
+mech() { "$BIN" mechanism run --plan "$PLAN" "${COMMON[@]}" --seeds 0-4 "$@"; }
 
 mech --out m1 --threads 2 >out.txt 2>err.txt || fail "mechanism failed: $(tail -1 err.txt)"
 [ "$(head -1 m1/grid.csv)" = "point,floor,gamma,seeds,verdicts,reproduced,not_reproduced,inconclusive,paper_like,defaults" ] ||
@@ -65,7 +65,7 @@ for f in grid pairs verdicts table; do cmp -s m1/$f.csv m2/$f.csv || fail "--thr
 ok "resume, damage and --threads leave the tables byte-identical"
 
 # The report's text and figure data.
-"$BIN" tex mechanism --study m1 --out gen >/dev/null 2>err.txt || fail "tex mechanism: $(cat err.txt)"
+"$BIN" mechanism tex --study m1 --out gen >/dev/null 2>err.txt || fail "tex mechanism: $(cat err.txt)"
 for f in gen/mechanism.tex gen/fig/mechanism.csv gen/fig/mechanism-panels.gp; do [ -s "$f" ] || fail "no $f"; done
 "$BIN" verify gen/fig/mechanism.csv >/dev/null 2>&1 || fail "fig/mechanism.csv does not verify"
 grep -q 'tfdef{mech}{paragraph}' gen/mechanism.tex && grep -q 'tfdef{mech}{confirm-reproduced}' gen/mechanism.tex &&
@@ -78,20 +78,20 @@ grep -q "tfdef{mech}{confirm-reproduced}{$r}" gen/mechanism.tex && ok "the confi
 printf '[grid]\nfloor = [0.01]\ngamma = [0.999]\nfloor_agents = ["rbe"]\ncolour = 1\n' >bad1.toml
 sed -n '/^\[probe\]/,$p' "$PLAN" >>bad1.toml
 expect_error "^twofacets: .*bad1.toml:5:[0-9]+: unknown key 'colour'" "unknown key" \
-  "$BIN" mechanism --plan bad1.toml "${COMMON[@]}" --seeds 0-4 --out e1
+  "$BIN" mechanism run --plan bad1.toml "${COMMON[@]}" --seeds 0-4 --out e1
 sed 's/^floor = .*/floor = [0.01, 0]/' "$PLAN" >bad2.toml
 expect_error "^twofacets: .*bad2.toml:[0-9]+:[0-9]+: floor 0 is out of range" "floor 0" \
-  "$BIN" mechanism --plan bad2.toml "${COMMON[@]}" --seeds 0-4 --out e2
+  "$BIN" mechanism run --plan bad2.toml "${COMMON[@]}" --seeds 0-4 --out e2
 sed 's/^gamma = .*/gamma = [1.2]/' "$PLAN" >bad3.toml
 expect_error "^twofacets: .*bad3.toml:[0-9]+:[0-9]+: gamma 1.2 is out of range" "gamma 1.2" \
-  "$BIN" mechanism --plan bad3.toml "${COMMON[@]}" --seeds 0-4 --out e3
+  "$BIN" mechanism run --plan bad3.toml "${COMMON[@]}" --seeds 0-4 --out e3
 expect_error "^twofacets: .*tiny_mechanism.toml:[0-9]+:[0-9]+: the confirmation seeds 5-9 overlap the study's seeds 0-6" \
-  "confirmation seeds overlapping --seeds" "$BIN" mechanism --plan "$PLAN" "${COMMON[@]}" --seeds 0-6 --out e4
-expect_error '^twofacets: --seeds' "bad --seeds" "$BIN" mechanism --plan "$PLAN" "${COMMON[@]}" --seeds 9-1 --out e5
+  "confirmation seeds overlapping --seeds" "$BIN" mechanism run --plan "$PLAN" "${COMMON[@]}" --seeds 0-6 --out e4
+expect_error '^twofacets: --seeds' "bad --seeds" "$BIN" mechanism run --plan "$PLAN" "${COMMON[@]}" --seeds 9-1 --out e5
 # A baseline defined by its floor is not a floor agent (issue 23; Y4).
 sed 's/^floor_agents = .*/floor_agents = ["rbe", "q_tmin1.5"]/' "$PLAN" >bad6.toml
 expect_error "^twofacets: .*bad6.toml:[0-9]+:[0-9]+: agent 'q_tmin1.5' is defined with the floor 1.5, which is not on the grid" \
-  "a high-floor baseline as a floor agent" "$BIN" mechanism --plan bad6.toml "${COMMON[@]}" --seeds 0-4 --out e6
+  "a high-floor baseline as a floor agent" "$BIN" mechanism run --plan bad6.toml "${COMMON[@]}" --seeds 0-4 --out e6
 [ ! -e e1 ] && [ ! -e e2 ] && [ ! -e e3 ] && [ ! -e e4 ] && [ ! -e e6 ] && ok "a refused plan writes nothing" || fail "a refused run left a folder"
 
 if [ "$failures" -ne 0 ]; then

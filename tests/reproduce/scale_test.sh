@@ -10,7 +10,7 @@ set -u
 source "$(dirname "$0")/study_script_lib.sh"
 
 PLAN=$DATA/plans/tiny_scale.toml
-scale() { "$BIN" scale --plan "$PLAN" --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" \
+scale() { "$BIN" scale run --plan "$PLAN" --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" \
   --power-replicates 100 "$@"; }
 
 scale --out sc --threads 2 >out.txt 2>err.txt || fail "scale failed: $(tail -1 err.txt)"
@@ -91,7 +91,7 @@ scale --out st --seeds test >/dev/null 2>&1 || fail "scale --seeds test"
   fail "--seeds test: $(rows st/runs.csv | wc -l) runs"
 
 # The report's files.
-"$BIN" scale-tex --plan "$PLAN" --study sc --figures "$REPRO/figures.toml" --legends "$REPRO/../report/legends.toml" \
+"$BIN" scale tex --plan "$PLAN" --study sc --figures "$REPRO/figures.toml" --legends "$REPRO/../report/legends.toml" \
   --spec "$SPEC" --out gen 2>err.txt || fail "scale-tex: $(cat err.txt)"
 grep -q 'tfdef{scale}{Z1-15-verdict}' gen/scale.tex && grep -q 'tfdef{scale}{15-cap}{22959}' gen/scale.tex &&
   ok "scale.tex defines the verdicts and the protocol" || fail "scale.tex: $(head -5 gen/scale.tex)"

@@ -20,7 +20,7 @@ twin = "rbe"
 [figure]
 agents = ["rbe", "rbdae"]
 PLAN
-study() { "$BIN" stochastic --plan plan.toml --figures "$FIG" --claims "$SPEC/claims.toml" --seeds test "$@"; }
+study() { "$BIN" stochastic run --plan plan.toml --figures "$FIG" --claims "$SPEC/claims.toml" --seeds test "$@"; }
 
 if study --out out --threads 2 > run1.txt 2>err1.txt; then ok "study ran"; else fail "study: $(cat err1.txt)"; fi
 for t in table verdicts alarms curves; do
@@ -64,7 +64,7 @@ for t in table verdicts alarms curves; do
 done
 
 # tex stochastic.
-if "$BIN" tex stochastic --study out --out gen >/dev/null 2>tex.err; then
+if "$BIN" stochastic tex --study out --out gen >/dev/null 2>tex.err; then
   for f in stochastic.tex stochastic-verdicts.tex stochastic-alarms.tex; do [ -s gen/$f ] || fail "no gen/$f"; done
   grep -q 'tfdef{slip}{paragraph}' gen/stochastic.tex && ok "tex stochastic" || fail "no paragraph in stochastic.tex"
 else fail "tex stochastic: $(cat tex.err)"; fi
@@ -72,7 +72,7 @@ else fail "tex stochastic: $(cat tex.err)"; fi
 # Bad plans: exit 2, one line naming file:line:col, no output folder.
 bad() {
   sed "$1" plan.toml > bad.toml
-  expect_error "$2" "$3" "$BIN" stochastic --plan bad.toml --figures "$FIG" --claims "$SPEC/claims.toml" --seeds test --out badout
+  expect_error "$2" "$3" "$BIN" stochastic run --plan bad.toml --figures "$FIG" --claims "$SPEC/claims.toml" --seeds test --out badout
   [ ! -e badout ] || { fail "$3: badout written"; rm -rf badout; }
 }
 bad 's/slips = \[0, 0.2\]/slips = [0, 1.5]/' '^twofacets: bad.toml:1:[0-9]+: slips 1.5 is out of range' "a slip above 1"

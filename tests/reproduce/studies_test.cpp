@@ -14,9 +14,9 @@
 #include "maze/optimal.hpp"
 #include "io/number.hpp"
 #include "io/register.hpp"
-#include "study/robustness.hpp"
-#include "study/sensitivity_plan.hpp"
-#include "study/statement_quotes.hpp"
+#include "studies/robustness/study.hpp"
+#include "studies/sensitivity/plan.hpp"
+#include "studies/robustness/statement_quotes.hpp"
 #include "test_util.hpp"
 
 namespace twofacets::study {

@@ -9,8 +9,8 @@ set -u
 source "$(dirname "$0")/study_script_lib.sh"
 
 COMMON=(--figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --seeds 0-4 --power-replicates 100)
-sens() { "$BIN" sensitivity --plan "$DATA/plans/tiny_sensitivity.toml" "${COMMON[@]}" "$@"; }
-robust() { "$BIN" robustness --plan "$REPRO/robustness.toml" "${COMMON[@]}" --triples 2 "$@"; }
+sens() { "$BIN" sensitivity run --plan "$DATA/plans/tiny_sensitivity.toml" "${COMMON[@]}" "$@"; }
+robust() { "$BIN" robustness run --plan "$REPRO/robustness.toml" "${COMMON[@]}" --triples 2 "$@"; }
 
 
 
@@ -97,14 +97,14 @@ ok "sensitivity tables identical across --threads"
 
 # Errors.
 expect_error '^twofacets: --threads -1: must be from 0 to 1024' "bad --threads" sens --out e1 --threads -1
-expect_error '^twofacets: --seeds' "bad --seeds" "$BIN" sensitivity --plan "$DATA/plans/tiny_sensitivity.toml" \
+expect_error '^twofacets: --seeds' "bad --seeds" "$BIN" sensitivity run --plan "$DATA/plans/tiny_sensitivity.toml" \
   --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out e1 --seeds 9-2
 expect_error '^twofacets: .*tiny_sensitivity.toml:[0-9]+:[0-9]+: the confirmation seeds 3-7 overlap the exploratory seeds 0-4' \
   "confirmation seeds that overlap" sens --out e3 --confirm-seeds 3-7
 [ -e e3 ] && fail "an overlap left e3" || ok "an overlap writes nothing"
 printf '[[reading]]\nid = "A1-x"\nambiguity = "A1"\nlabel = "l"\nset = ["temperature.reset=sometimes"]\n' >bad.toml
 expect_error '^twofacets: bad.toml:[0-9]+:[0-9]+: reading A1-x' "bad value in a reading" \
-  "$BIN" sensitivity --plan bad.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out e2
+  "$BIN" sensitivity run --plan bad.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out e2
 [ -e e2/readings.csv ] && fail "a bad plan left readings.csv" || ok "a bad plan writes no table"
 
 # --- robustness --------------------------------------------------------------------------
@@ -146,7 +146,7 @@ robust --out r1 --threads 1 >/dev/null 2>err.txt || fail "resumed robustness fai
 robust --out r2 --threads 1 >/dev/null 2>&1
 for f in triples.csv shares.csv power.csv 1/claims.csv; do cmp -s "r1/$f" "r2/$f" || fail "$f differs across --threads"; done
 ok "robustness tables identical across --threads"
-expect_error '^twofacets: --triples -1' "bad --triples" "$BIN" robustness --plan "$REPRO/robustness.toml" "${COMMON[@]}" \
+expect_error '^twofacets: --triples -1' "bad --triples" "$BIN" robustness run --plan "$REPRO/robustness.toml" "${COMMON[@]}" \
   --out e3 --triples -1
 expect_error '^twofacets: --count 0' "bad --count" "$BIN" maze generate --count 0 --seed 1 --out e4
 

@@ -12,16 +12,16 @@ source "$(dirname "$0")/study_script_lib.sh"
 
 COMMON=(--figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --seeds 0-4 --power-replicates 50
         --threads 1)
-sens() { "$BIN" sensitivity --plan "$DATA/plans/tiny_sensitivity.toml" "${COMMON[@]}" "$@"; }
-robust() { "$BIN" robustness --plan "$REPRO/robustness.toml" "${COMMON[@]}" --triples 2 "$@"; }
-mech() { "$BIN" mechanism --plan "$DATA/plans/tiny_mechanism.toml" "${COMMON[@]}" "$@"; }
+sens() { "$BIN" sensitivity run --plan "$DATA/plans/tiny_sensitivity.toml" "${COMMON[@]}" "$@"; }
+robust() { "$BIN" robustness run --plan "$REPRO/robustness.toml" "${COMMON[@]}" --triples 2 "$@"; }
+mech() { "$BIN" mechanism run --plan "$DATA/plans/tiny_mechanism.toml" "${COMMON[@]}" "$@"; }
 # The stochastic study (Y5) with stochastic_test.sh's small plan.
 printf '%s\n' 'slips = [0, 0.2]' 'bootstrap = 200' 'power_replicates = 10' 'quiet = "20-80"' '[[alarm]]' 'agent = "dae"' \
   'twin = "q_tmin0.05"' '[figure]' 'agents = ["rbe", "rbdae"]' >"$WORK/stochastic.toml"
-stoch() { "$BIN" stochastic --plan "$WORK/stochastic.toml" "${COMMON[@]}" "$@"; }
+stoch() { "$BIN" stochastic run --plan "$WORK/stochastic.toml" "${COMMON[@]}" "$@"; }
 # The scale study (Y6) on its test's small plan (its seeds are the plan's).
 scl() {
-  "$BIN" scale --plan "$DATA/plans/tiny_scale.toml" --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" \
+  "$BIN" scale run --plan "$DATA/plans/tiny_scale.toml" --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" \
     --spec "$SPEC" --power-replicates 50 --threads 1 "$@"
 }
 same() {  # A B WHAT: every file equal but the lock files

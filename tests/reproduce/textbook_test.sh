@@ -13,7 +13,7 @@ source "$(dirname "$0")/study_script_lib.sh"
 LEGENDS=$REPRO/../report/legends.toml
 
 # The main plan reads, and names every pair of its scenarios and agents.
-"$BIN" textbook-plan --plan "$REPRO/textbook.toml" --legends "$LEGENDS" --spec "$SPEC" --out main >/dev/null 2>err.txt ||
+"$BIN" textbook plan --plan "$REPRO/textbook.toml" --legends "$LEGENDS" --spec "$SPEC" --out main >/dev/null 2>err.txt ||
   fail "textbook-plan on reproduce/textbook.toml: $(cat err.txt)"
 [ "$(sed -n 's/^TB_SEEDS := //p' main/textbook.mk)" = "0-99" ] && ok "main plan: seeds 0-99" || fail "main plan TB_SEEDS: $(cat main/textbook.mk)"
 [ "$(sed -n 's/^TB_PAIRS := //p' main/textbook.mk | wc -w)" -eq 20 ] && ok "main plan: 20 pairs" || fail "main plan TB_PAIRS"
@@ -34,7 +34,7 @@ scenario = "blocking"
 title = "both"
 agents = ["dynaq", "dynaq_plus"]
 TOML
-"$BIN" textbook-plan --plan plan.toml --legends "$LEGENDS" --spec "$SPEC" --out gen >/dev/null 2>err.txt || fail "textbook-plan: $(cat err.txt)"
+"$BIN" textbook plan --plan plan.toml --legends "$LEGENDS" --spec "$SPEC" --out gen >/dev/null 2>err.txt || fail "textbook-plan: $(cat err.txt)"
 [ "$(sed -n 's/^TB_PAIRS := //p' gen/textbook.mk)" = "blocking/dynaq blocking/dynaq_plus shortcut/dynaq shortcut/dynaq_plus" ] &&
   ok "textbook.mk pairs" || fail "textbook.mk: $(cat gen/textbook.mk)"
 grep -q "^agent2 = 'dynaq_plus'" gen/fig/textbook-blocking-a.gp && grep -q "^change = 1000" gen/fig/textbook-blocking-a.gp &&
@@ -46,7 +46,7 @@ for s in blocking shortcut; do
       fail "run $s $a: $(cat err.txt)"
   done
 done
-"$BIN" textbook-curves --plan plan.toml --results r --out r/textbook --spec "$SPEC" >/dev/null 2>err.txt ||
+"$BIN" textbook run --plan plan.toml --results r --out r/textbook --spec "$SPEC" >/dev/null 2>err.txt ||
   fail "textbook-curves: $(cat err.txt)"
 for s in blocking shortcut; do
   f=r/textbook/$s.csv
@@ -85,7 +85,7 @@ sys.exit(1 if err else 0)
 PY
 done
 
-"$BIN" textbook-tex --plan plan.toml --legends "$LEGENDS" --results r --out gen --spec "$SPEC" >/dev/null 2>err.txt ||
+"$BIN" textbook tex --plan plan.toml --legends "$LEGENDS" --results r --study r/textbook --out gen --spec "$SPEC" >/dev/null 2>err.txt ||
   fail "textbook-tex: $(cat err.txt)"
 grep -qF '\tfdef{tb}{runs}{20}' gen/textbook.tex && grep -qF '\tfdef{tb}{seeds}{0--4}' gen/textbook.tex &&
   ok "textbook.tex: 20 runs, seeds 0--4" || fail "textbook.tex: $(grep -F 'tb}{runs' gen/textbook.tex)"
@@ -99,28 +99,28 @@ grep -F 'tb}{paragraph-1}' gen/textbook.tex | grep -qF "Dyna-Q+ $(printf '%.1f' 
 # Refusals: exit 2, one line.
 sed 's/agents = \["dynaq", "dynaq_plus"\]$/agents = ["dynaq", "dyna_qq"]/' plan.toml > bad-agent.toml
 expect_error '^twofacets: bad-agent\.toml:5:[0-9]+: unknown agent .dyna_qq.' "unknown agent in the plan" \
-  "$BIN" textbook-curves --plan bad-agent.toml --results r --out x --spec "$SPEC"
+  "$BIN" textbook run --plan bad-agent.toml --results r --out x --spec "$SPEC"
 sed 's/^scenarios = .*/scenarios = ["blocking", "S1"]/' plan.toml > bad-scenario.toml
 expect_error '^twofacets: bad-scenario\.toml:4:[0-9]+: scenario .S1. has no time-step budget' "a scenario without a budget" \
-  "$BIN" textbook-curves --plan bad-scenario.toml --results r --out x --spec "$SPEC"
+  "$BIN" textbook run --plan bad-scenario.toml --results r --out x --spec "$SPEC"
 sed 's/^every = 10/every = 7/' plan.toml > bad-every.toml
 expect_error '^twofacets: bad-every\.toml:3:[0-9]+: every = 7 must divide' "every that does not divide the budget" \
-  "$BIN" textbook-curves --plan bad-every.toml --results r --out x --spec "$SPEC"
+  "$BIN" textbook run --plan bad-every.toml --results r --out x --spec "$SPEC"
 sed "0,/^agents = /s/^agents = .*/agents = [\"dynaq\"]/" plan.toml > bad-panel.toml
 expect_error '^twofacets: bad-panel\.toml:[0-9]+:[0-9]+: unknown agent .dynaq_plus. \(the plan runs: dynaq\)' "a panel agent the plan does not run" \
-  "$BIN" textbook-plan --plan bad-panel.toml --legends "$LEGENDS" --out x --spec "$SPEC"
+  "$BIN" textbook plan --plan bad-panel.toml --legends "$LEGENDS" --out x --spec "$SPEC"
 cp -r r r2 && rm r2/shortcut/dynaq_plus/steps.csv
 expect_error 'r2/shortcut/dynaq_plus/steps\.csv' "a missing steps.csv" \
-  "$BIN" textbook-curves --plan plan.toml --results r2 --out r2/textbook --spec "$SPEC"
+  "$BIN" textbook run --plan plan.toml --results r2 --out r2/textbook --spec "$SPEC"
 [ ! -e r2/textbook/blocking.csv ] || cmp -s r/textbook/blocking.csv r2/textbook/blocking.csv && ok "no new curves written on failure" ||
   fail "r2/textbook changed on failure"
 # Curves that do not match the steps files (another run) or were edited are refused.
 "$BIN" run --scenario blocking --agent dynaq --seeds 0-5 --spec "$SPEC" --out r2/blocking/dynaq --replace >/dev/null 2>&1
 expect_error 'blocking\.csv.*inputs' "curves made from other steps files" \
-  "$BIN" textbook-tex --plan plan.toml --legends "$LEGENDS" --results r2 --curves r/textbook --out x --spec "$SPEC"
+  "$BIN" textbook tex --plan plan.toml --legends "$LEGENDS" --results r2 --study r/textbook --out x --spec "$SPEC"
 sed -i '3s/,[0-9.e-]*$/,999/' r/textbook/blocking.csv
 expect_error 'blocking\.csv' "edited curves" \
-  "$BIN" textbook-tex --plan plan.toml --legends "$LEGENDS" --results r --out x --spec "$SPEC"
+  "$BIN" textbook tex --plan plan.toml --legends "$LEGENDS" --results r --study r/textbook --out x --spec "$SPEC"
 
 [ "$failures" -eq 0 ] || { echo "textbook_test: $failures failure(s)" >&2; exit 1; }
 echo "textbook_test: ok"

@@ -1,4 +1,4 @@
-// O1-O2 (src/run/output.hpp, src/run/format.hpp): epochs.csv, manifest.json, the number
+// O1-O2 (src/run/output.hpp, src/io/number.hpp): epochs.csv, manifest.json, the number
 // format and the atomic writes.
 #include "run/output.hpp"
 

@@ -125,7 +125,7 @@ tree() {
 }
 SWEEP=(sweep --plan reproduce/figures.toml --out results/sweep --seeds test --threads 1)
 CLAIMS_FLAGS="--family paper --power-replicates 50 --no-mde"
-SENS=(sensitivity --plan tests/data/plans/tiny_sensitivity.toml --figures reproduce/figures.toml
+SENS=(sensitivity run --plan tests/data/plans/tiny_sensitivity.toml --figures reproduce/figures.toml
       --claims spec/claims.toml --out results/sensitivity --seeds 0-4 --power-replicates 50 --threads 1)
 
 tree local

@@ -32,7 +32,7 @@ chmod +x "$T/fake/sbatch" "$T/fake/scancel"
 export PATH=$T/fake:$PATH
 
 SWEEP=(sweep --plan "$REPO/reproduce/figures.toml" --out results)
-STUDY=(sensitivity --plan "$REPO/reproduce/sensitivity.toml" --figures "$REPO/reproduce/figures.toml"
+STUDY=(sensitivity run --plan "$REPO/reproduce/sensitivity.toml" --figures "$REPO/reproduce/figures.toml"
   --claims "$REPO/spec/claims.toml" --out results/sensitivity)
 n=0
 # submit WANT_STATUS ARGS...: submit.sh in a new folder; sets D (the folder), OUT, ERR.

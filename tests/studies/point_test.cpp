@@ -14,8 +14,8 @@
 #include "run/identity.hpp"
 #include "run/run_folder.hpp"
 #include "run/output.hpp"
-#include "study/point.hpp"
-#include "study/robustness.hpp"
+#include "studies/point.hpp"
+#include "studies/robustness/study.hpp"
 #include "test_util.hpp"
 
 namespace twofacets::study {

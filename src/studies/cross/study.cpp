@@ -1,4 +1,4 @@
-#include "study/cross.hpp"
+#include "studies/cross/study.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 #include "io/toml_file.hpp"
 #include "core/error.hpp"
 #include "io/files.hpp"
-#include "study/toml_fields.hpp"
+#include "studies/plan_fields.hpp"
 #include "io/latex.hpp"
 
 namespace twofacets::study {

@@ -1,4 +1,4 @@
-#include "game/game_spec.hpp"
+#include "studies/game/game_spec.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -9,7 +9,7 @@
 #include "core/error.hpp"
 #include "io/files.hpp"
 #include "io/toml_table.hpp"
-#include "game/premises.hpp"
+#include "studies/game/premises.hpp"
 
 namespace twofacets::game {
 namespace {

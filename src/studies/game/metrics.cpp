@@ -1,4 +1,4 @@
-#include "game/metrics.hpp"
+#include "studies/game/metrics.hpp"
 
 #include <stdexcept>
 

@@ -6,8 +6,8 @@
 #include <span>
 #include <vector>
 
-#include "game/game_spec.hpp"
-#include "game/play.hpp"
+#include "studies/game/game_spec.hpp"
+#include "studies/game/play.hpp"
 
 namespace twofacets::game {
 

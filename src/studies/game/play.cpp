@@ -1,4 +1,4 @@
-#include "game/play.hpp"
+#include "studies/game/play.hpp"
 
 #include <array>
 #include <span>

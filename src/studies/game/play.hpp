@@ -9,7 +9,7 @@
 
 #include "config/params.hpp"
 #include "core/rng.hpp"
-#include "game/game_spec.hpp"
+#include "studies/game/game_spec.hpp"
 
 namespace twofacets::game {
 

@@ -1,4 +1,4 @@
-#include "game/premises.hpp"
+#include "studies/game/premises.hpp"
 
 #include <set>
 

@@ -2,7 +2,7 @@
 // What a game file and a game claim must hold for a claim's number to mean what its statement
 // says (issue 23; spec/algorithms.md W1, W9). A file or claim that breaks a premise is refused
 // when read, at its file:line:col, naming the rule; nothing is played.
-#include "game/study.hpp"
+#include "studies/game/study.hpp"
 #include "io/toml_table.hpp"
 
 namespace twofacets::game {

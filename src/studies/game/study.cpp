@@ -1,4 +1,4 @@
-#include "game/study.hpp"
+#include "studies/game/study.hpp"
 
 #include <algorithm>
 #include <boost/math/distributions/students_t.hpp>
@@ -15,12 +15,12 @@
 #include "io/files.hpp"
 #include "io/json_seal.hpp"
 #include "io/seal.hpp"
-#include "game/play.hpp"
+#include "studies/game/play.hpp"
 #include "io/number.hpp"
-#include "game/premises.hpp"
+#include "studies/game/premises.hpp"
 #include "stats/descriptive.hpp"
 #include "stats/holm.hpp"
-#include "study/toml_fields.hpp"
+#include "studies/plan_fields.hpp"
 #include "io/manifest.hpp"
 
 namespace twofacets::game {

@@ -11,8 +11,8 @@
 #include "claims/claim.hpp"
 #include "claims/evaluate.hpp"
 #include "config/spec.hpp"
-#include "game/game_spec.hpp"
-#include "game/metrics.hpp"
+#include "studies/game/game_spec.hpp"
+#include "studies/game/metrics.hpp"
 #include "run/sweep.hpp"
 
 namespace twofacets::game {

@@ -1,4 +1,4 @@
-#include "game/tex.hpp"
+#include "studies/game/tex.hpp"
 
 #include <algorithm>
 
@@ -54,7 +54,7 @@ std::map<std::string, std::string> gameTexFiles(const GamePlan& plan, const std:
     const std::string seedsBody = checkedBody(resultsDir, "seeds.csv", manifest);
     const std::string claimsBody = checkedBody(resultsDir, "claims.csv", manifest);
     checkedBody(resultsDir, "rounds.csv", manifest);
-    std::string out = tex::header("twofacets game-tex", manifest.at("inputs").get<std::string>());
+    std::string out = tex::header("twofacets game tex", manifest.at("inputs").get<std::string>());
     const auto& seeds = manifest.at("seeds");
     out += define("game", "seeds", std::to_string(seeds.at("first").get<std::uint64_t>()) + "--" +
                                        std::to_string(seeds.at("last").get<std::uint64_t>()));
@@ -133,9 +133,9 @@ std::map<std::string, std::string> gameTexFiles(const GamePlan& plan, const std:
     }
     std::map<std::string, std::string> files;
     files["game.tex"] = out;
-    files["game-claims-table.tex"] = tex::header("twofacets game-tex", manifest.at("inputs").get<std::string>()) + table;
+    files["game-claims-table.tex"] = tex::header("twofacets game tex", manifest.at("inputs").get<std::string>()) + table;
     for (std::size_t k = 0; k < plan.panels.size(); ++k) {
-      std::string gp = "# Written by twofacets game-tex from " + plan.path + ": panel " + letter(k) + "\n";
+      std::string gp = "# Written by twofacets game tex from " + plan.path + ": panel " + letter(k) + "\n";
       gp += "rounds = " + std::to_string(plan.game.rounds) + "\nn = " + std::to_string(plan.panels[k].size()) + "\n";
       std::string spaced;  // gnuplot's words()
       for (std::size_t j = 1; j < plan.game.segments.size(); ++j) {

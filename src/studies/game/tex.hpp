@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "game/study.hpp"
+#include "studies/game/study.hpp"
 
 namespace twofacets::game {
 

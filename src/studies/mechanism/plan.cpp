@@ -1,4 +1,4 @@
-#include "study/mechanism_plan.hpp"
+#include "studies/mechanism/plan.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -9,8 +9,8 @@
 #include "core/error.hpp"
 #include "io/files.hpp"
 #include "run/sweep.hpp"
-#include "study/mechanism_premises.hpp"
-#include "study/toml_fields.hpp"
+#include "studies/mechanism/premises.hpp"
+#include "studies/plan_fields.hpp"
 
 namespace twofacets::study {
 

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "claims/claim.hpp"
-#include "study/point.hpp"
-#include "study/toml_fields.hpp"
+#include "studies/point.hpp"
+#include "studies/plan_fields.hpp"
 
 namespace twofacets::study {
 

@@ -1,4 +1,4 @@
-#include "study/mechanism_premises.hpp"
+#include "studies/mechanism/premises.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "study/mechanism_probe.hpp"
+#include "studies/mechanism/probe.hpp"
 
 #include <algorithm>
 #include <mutex>

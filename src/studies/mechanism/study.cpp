@@ -1,4 +1,4 @@
-#include "study/mechanism.hpp"
+#include "studies/mechanism/study.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -16,8 +16,8 @@
 #include "io/number.hpp"
 #include "run/identity.hpp"
 #include "io/csv_table.hpp"
-#include "study/manifest.hpp"
-#include "study/mechanism_probe.hpp"
+#include "studies/manifest.hpp"
+#include "studies/mechanism/probe.hpp"
 
 namespace twofacets::study {
 namespace {

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "claims/claim.hpp"
-#include "study/mechanism_plan.hpp"
-#include "study/point.hpp"
+#include "studies/mechanism/plan.hpp"
+#include "studies/point.hpp"
 
 namespace twofacets::study {
 

@@ -1,4 +1,4 @@
-#include "tex/mechanism.hpp"
+#include "studies/mechanism/tex.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -197,7 +197,7 @@ MechanismTex mechanismTex(const CsvTable& grid, const CsvTable& pairs) {
       out.heatmap += std::to_string(k + 1) + "," + std::to_string(at(floors, grid.text(g, "floor"))) + "," +
                      std::to_string(at(gammas, grid.text(g, "gamma"))) + "," + number(v, 3) + "\n";
     }
-  std::string gp = "# Written by `twofacets tex mechanism`: the heat maps' panels and axes.\n";
+  std::string gp = "# Written by `twofacets mechanism tex`: the heat maps' panels and axes.\n";
   gp += "npanels = " + std::to_string(panels.size()) + "\nnfloors = " + std::to_string(floors.size()) +
         "\nngammas = " + std::to_string(gammas.size()) + "\narray ptitle[" + std::to_string(panels.size()) + "]\n";
   for (std::size_t k = 0; k < panels.size(); ++k) gp += "ptitle[" + std::to_string(k + 1) + "] = " + gnuplotString(escape(panels[k].title)) + "\n";

@@ -13,7 +13,7 @@ struct MechanismTex {
   std::string panels;   // fig/mechanism-panels.gp: the panels' count, titles and axis labels
 };
 
-// grid.csv and pairs.csv of a mechanism study (src/study/mechanism.hpp's headers). The grid
+// grid.csv and pairs.csv of a mechanism study (src/studies/mechanism/study.hpp's headers). The grid
 // must hold the defaults' point and exactly one most paper-like point and one confirmation.
 MechanismTex mechanismTex(const CsvTable& grid, const CsvTable& pairs);
 

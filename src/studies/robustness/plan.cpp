@@ -1,4 +1,4 @@
-#include "study/robustness_plan.hpp"
+#include "studies/robustness/plan.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -8,8 +8,8 @@
 #include "core/error.hpp"
 #include "io/number.hpp"
 #include "run/output.hpp"
-#include "study/statement_quotes.hpp"
-#include "study/toml_fields.hpp"
+#include "studies/robustness/statement_quotes.hpp"
+#include "studies/plan_fields.hpp"
 
 namespace twofacets::study {
 

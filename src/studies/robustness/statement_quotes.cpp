@@ -1,4 +1,4 @@
-#include "study/statement_quotes.hpp"
+#include "studies/robustness/statement_quotes.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "claims/claim.hpp"
-#include "study/robustness_plan.hpp"
+#include "studies/robustness/plan.hpp"
 
 namespace twofacets::study {
 

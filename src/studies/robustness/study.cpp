@@ -1,4 +1,4 @@
-#include "study/robustness.hpp"
+#include "studies/robustness/study.hpp"
 
 #include <filesystem>
 
@@ -10,7 +10,7 @@
 #include "run/output.hpp"
 #include "stats/clopper_pearson.hpp"
 #include "io/folder_lock.hpp"
-#include "study/manifest.hpp"
+#include "studies/manifest.hpp"
 
 namespace twofacets::study {
 namespace {

@@ -8,8 +8,8 @@
 
 #include "claims/claim.hpp"
 #include "maze/generate.hpp"
-#include "study/point.hpp"
-#include "study/robustness_plan.hpp"
+#include "studies/point.hpp"
+#include "studies/robustness/plan.hpp"
 
 namespace twofacets::study {
 

@@ -1,4 +1,4 @@
-#include "study/scale_plan.hpp"
+#include "studies/scale/plan.hpp"
 
 #include <algorithm>
 
@@ -6,7 +6,7 @@
 #include "core/error.hpp"
 #include "maze/generate.hpp"
 #include "run/output.hpp"
-#include "study/toml_fields.hpp"
+#include "studies/plan_fields.hpp"
 
 namespace twofacets::study {
 namespace {

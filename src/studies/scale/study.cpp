@@ -1,4 +1,4 @@
-#include "study/scale.hpp"
+#include "studies/scale/study.hpp"
 
 #include <algorithm>
 #include <boost/math/distributions/students_t.hpp>
@@ -25,8 +25,8 @@
 #include "stats/clopper_pearson.hpp"
 #include "stats/descriptive.hpp"
 #include "io/csv_table.hpp"
-#include "study/manifest.hpp"
-#include "study/robustness.hpp"
+#include "studies/manifest.hpp"
+#include "studies/robustness/study.hpp"
 
 namespace twofacets::study {
 namespace {

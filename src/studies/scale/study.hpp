@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "claims/claim.hpp"
-#include "study/point.hpp"
-#include "study/robustness_plan.hpp"
-#include "study/scale_plan.hpp"
+#include "studies/point.hpp"
+#include "studies/robustness/plan.hpp"
+#include "studies/scale/plan.hpp"
 
 namespace twofacets::study {
 

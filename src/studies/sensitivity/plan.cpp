@@ -1,4 +1,4 @@
-#include "study/sensitivity_plan.hpp"
+#include "studies/sensitivity/plan.hpp"
 
 #include <algorithm>
 #include <set>
@@ -8,7 +8,7 @@
 #include "run/output.hpp"
 #include "run/sweep.hpp"
 #include "io/register.hpp"
-#include "study/toml_fields.hpp"
+#include "studies/plan_fields.hpp"
 
 namespace twofacets::study {
 

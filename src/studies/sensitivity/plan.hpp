@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "study/point.hpp"
+#include "studies/point.hpp"
 
 namespace twofacets::study {
 

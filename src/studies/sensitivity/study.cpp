@@ -1,4 +1,4 @@
-#include "study/sensitivity.hpp"
+#include "studies/sensitivity/study.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -8,7 +8,7 @@
 #include "io/csv.hpp"
 #include "core/error.hpp"
 #include "io/folder_lock.hpp"
-#include "study/manifest.hpp"
+#include "studies/manifest.hpp"
 
 namespace twofacets::study {
 namespace {

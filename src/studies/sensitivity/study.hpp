@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "claims/claim.hpp"
-#include "study/point.hpp"
-#include "study/sensitivity_plan.hpp"
+#include "studies/point.hpp"
+#include "studies/sensitivity/plan.hpp"
 
 namespace twofacets::study {
 

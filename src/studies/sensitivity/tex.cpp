@@ -1,4 +1,4 @@
-#include "tex/studies.hpp"
+#include "studies/sensitivity/tex.hpp"
 
 #include "core/error.hpp"
 #include "io/latex.hpp"
@@ -75,18 +75,6 @@ ConfirmTex confirmTex(const CsvTable& confirm, const CsvTable& verdicts) {
   }
   out.defs += define("sens", "confirm-seeds", confirm.text(0, "seeds"));
   out.defs += define("sens", "confirmed", std::to_string(confirm.rows.size()));
-  return out;
-}
-
-std::string robustnessTex(const CsvTable& shares) {
-  std::string out;
-  if (shares.rows.empty()) throw InputError(shares.path + ": no rows");
-  for (std::size_t r = 0; r < shares.rows.size(); ++r) {
-    const std::string claim = shares.text(r, "claim");
-    out += define("rob", claim, number(shares.number(r, "share"), 2) + " [" + number(shares.number(r, "ci_low"), 2) +
-                                    ", " + number(shares.number(r, "ci_high"), 2) + "]");
-  }
-  out += define("rob", "triples", shares.text(0, "triples"));
   return out;
 }
 

@@ -1,7 +1,6 @@
 #pragma once
-// The sensitivity and robustness studies of issue 4 (twofacets sensitivity / robustness) as
-// report text: the readings table with their counts, a numeric verdict matrix for the heat
-// map, and the shares of generated maze triples in which each claim is reproduced.
+// The sensitivity study (issue 4 item 6) for the report: the readings table with their counts,
+// a numeric verdict matrix for the heat map, and the confirmation on fresh seeds (Y1a).
 #include <string>
 
 #include "io/csv_table.hpp"
@@ -29,8 +28,5 @@ struct ConfirmTex {
   std::string defs, table;
 };
 ConfirmTex confirmTex(const CsvTable& confirm, const CsvTable& verdicts);
-
-// shares.csv (claim,triples,reproduced,not_reproduced,inconclusive,share,ci_low,ci_high).
-std::string robustnessTex(const CsvTable& shares);
 
 }  // namespace twofacets::tex

@@ -1,4 +1,4 @@
-#include "study/stochastic_plan.hpp"
+#include "studies/stochastic/plan.hpp"
 
 #include <algorithm>
 #include <set>
@@ -7,7 +7,7 @@
 #include "io/toml_file.hpp"
 #include "core/error.hpp"
 #include "io/files.hpp"
-#include "study/stochastic_premises.hpp"
+#include "studies/stochastic/premises.hpp"
 
 namespace twofacets::study {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "study/point.hpp"
-#include "study/toml_fields.hpp"
+#include "studies/point.hpp"
+#include "studies/plan_fields.hpp"
 
 namespace twofacets::study {
 

@@ -1,4 +1,4 @@
-#include "study/stochastic_premises.hpp"
+#include "studies/stochastic/premises.hpp"
 
 #include <map>
 

@@ -4,7 +4,7 @@
 // its detector.
 #include <string>
 
-#include "study/point.hpp"
+#include "studies/point.hpp"
 
 namespace twofacets::study {
 

@@ -1,4 +1,4 @@
-#include "study/stochastic.hpp"
+#include "studies/stochastic/study.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -14,8 +14,8 @@
 #include "stats/descriptive.hpp"
 #include "io/csv.hpp"
 #include "io/csv_table.hpp"
-#include "study/manifest.hpp"
-#include "study/mechanism_plan.hpp"
+#include "studies/manifest.hpp"
+#include "studies/mechanism/plan.hpp"
 
 namespace twofacets::study {
 namespace {

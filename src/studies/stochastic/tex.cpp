@@ -1,4 +1,4 @@
-#include "tex/stochastic.hpp"
+#include "studies/stochastic/tex.hpp"
 
 #include <algorithm>
 #include <map>

@@ -14,7 +14,7 @@ struct StochasticTex {
   std::string alarms;    // rows: slip & scenario & agent & alarm share & detections & steps & cost
 };
 
-// table.csv, verdicts.csv and alarms.csv of a stochastic study (src/study/stochastic.hpp). The
+// table.csv, verdicts.csv and alarms.csv of a stochastic study (src/studies/stochastic/study.hpp). The
 // first point must be the deterministic maze (slip 0), the reference the text compares with.
 StochasticTex stochasticTex(const CsvTable& table, const CsvTable& verdicts, const CsvTable& alarms);
 

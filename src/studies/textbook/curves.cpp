@@ -1,4 +1,4 @@
-#include "textbook/curves.hpp"
+#include "studies/textbook/curves.hpp"
 
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "claims/steps_table.hpp"
-#include "textbook/plan.hpp"
+#include "studies/textbook/plan.hpp"
 
 namespace twofacets::textbook {
 

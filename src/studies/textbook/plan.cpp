@@ -1,4 +1,4 @@
-#include "textbook/plan.hpp"
+#include "studies/textbook/plan.hpp"
 
 #include <algorithm>
 #include <set>

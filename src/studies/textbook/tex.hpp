@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "io/staged_files.hpp"
-#include "textbook/curves.hpp"
-#include "textbook/plan.hpp"
+#include "studies/textbook/curves.hpp"
+#include "studies/textbook/plan.hpp"
 
 namespace twofacets::textbook {
 

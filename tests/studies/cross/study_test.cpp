@@ -1,4 +1,4 @@
-// The cross-comparison's rule (reproduce/cross.toml, src/study/cross.hpp): which claims are
+// The cross-comparison's rule (reproduce/cross.toml, src/studies/cross/study.hpp): which claims are
 // substituted, how, and what the plan refuses.
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
@@ -8,7 +8,7 @@
 #include <set>
 
 #include "claims/claims_file.hpp"
-#include "study/cross.hpp"
+#include "studies/cross/study.hpp"
 #include "test_util.hpp"
 
 namespace twofacets {

@@ -5,7 +5,7 @@
 #include <regex>
 
 #include "core/error.hpp"
-#include "game/game_spec.hpp"
+#include "studies/game/game_spec.hpp"
 #include "test_util.hpp"
 
 namespace twofacets::game {

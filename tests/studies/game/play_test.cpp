@@ -5,9 +5,9 @@
 
 #include "config/spec.hpp"
 #include "explore/boltzmann.hpp"
-#include "game/metrics.hpp"
-#include "game/play.hpp"
-#include "game/study.hpp"
+#include "studies/game/metrics.hpp"
+#include "studies/game/play.hpp"
+#include "studies/game/study.hpp"
 #include "learn/q_table.hpp"
 #include "test_util.hpp"
 

@@ -4,7 +4,7 @@
 
 #include "claims/verdict.hpp"
 #include "core/error.hpp"
-#include "game/study.hpp"
+#include "studies/game/study.hpp"
 #include "test_util.hpp"
 
 namespace twofacets::game {

@@ -9,7 +9,7 @@
 
 #include "config/spec.hpp"
 #include "explore/boltzmann.hpp"
-#include "study/mechanism_probe.hpp"
+#include "studies/mechanism/probe.hpp"
 #include "test_util.hpp"
 
 namespace twofacets::study {

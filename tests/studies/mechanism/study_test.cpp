@@ -5,8 +5,8 @@
 #include <regex>
 
 #include "run/plan.hpp"
-#include "study/mechanism.hpp"
-#include "study/mechanism_plan.hpp"
+#include "studies/mechanism/study.hpp"
+#include "studies/mechanism/plan.hpp"
 #include "test_util.hpp"
 
 namespace twofacets::study {

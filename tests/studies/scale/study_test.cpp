@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "run/plan.hpp"
-#include "study/scale.hpp"
-#include "study/scale_plan.hpp"
+#include "studies/scale/study.hpp"
+#include "studies/scale/plan.hpp"
 #include "test_util.hpp"
 
 namespace twofacets::study {

@@ -6,8 +6,8 @@
 #include <regex>
 
 #include "run/plan.hpp"
-#include "study/stochastic.hpp"
-#include "study/stochastic_plan.hpp"
+#include "studies/stochastic/study.hpp"
+#include "studies/stochastic/plan.hpp"
 #include "test_util.hpp"
 
 namespace twofacets::study {

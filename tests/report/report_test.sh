@@ -5,7 +5,7 @@
 # every claim of the claims CSV appears in the claims table with the verdict the CSV gives, and
 # every reading the sensitivity study confirmed on fresh seeds in the confirmation table.
 # The checker is then run against a copy of the CSV with one verdict changed, and must fail:
-# a check that cannot fail proves nothing.
+# a check that cannot fail proves nothing. Last, the outputs' behaviour fingerprint.
 # Usage: report_test.sh SOURCE_DIR BUILD_DIR [KEEP_DIR]
 set -euo pipefail
 src=$1 build=$2
@@ -14,9 +14,10 @@ mkdir -p "$tmp"
 [ -n "${3:-}" ] || trap 'rm -rf "$tmp"' EXIT
 fail() { echo "report_test: FAIL: $*" >&2; exit 1; }
 
+# The small job of Makefile.paper's header, with its defaults otherwise: the job whose
+# fingerprint tests/data/behaviour/small-job.sha256 holds (checked at the end).
 make -s -C "$src" -f Makefile.paper report NO_BUILD=1 BUILD="$build" JOBS=2 \
-  SEEDS=0-29 RESULTS="$tmp/results" REPORT_DIR="$tmp/report" STUDY_SEEDS=test ROB_TRIPLES=2 \
-  CURVE_REPLICATES=100 POWER_REPLICATES=100 AA_REPEATS=50 CAL_TRIALS=2000 > "$tmp/make.log" 2>&1 \
+  SEEDS=0-49 RESULTS="$tmp/results" REPORT_DIR="$tmp/report" STUDY_SEEDS=test > "$tmp/make.log" 2>&1 \
   || { tail -30 "$tmp/make.log" >&2; fail "make -f Makefile.paper report failed"; }
 
 pdf=$tmp/report/report.pdf
@@ -27,24 +28,36 @@ pdftotext -layout "$pdf" "$tmp/report.txt"
 # pdftotext breaks lines and hyphenates; the section and caption checks use one long line.
 tr '\n' ' ' < "$tmp/report.txt" | tr -s ' ' > "$tmp/flat.txt"
 
-# Sections: every \section{...} of report.tex, with its number.
+# The report's text as pdflatex reads it: report.tex with \tfstudies replaced by the studies'
+# sections (report/studies/<name>.tex) in the order of the registry's gen/studies.tex.
+studies=$(sed -n 's/^\\input{studies\/\(.*\)}$/\1/p' "$tmp/report/gen/studies.tex")
+[ -n "$studies" ] || fail "gen/studies.tex names no study"
+while IFS= read -r line; do
+  if [ "$line" = '\tfstudies' ]; then
+    for s in $studies; do cat "$src/report/studies/$s.tex"; done
+  else
+    printf '%s\n' "$line"
+  fi
+done < "$src/report/report.tex" > "$tmp/report-full.tex"
+
+# Sections: every \section{...} of the report's text, with its number.
 n=0
 while IFS= read -r title; do
   n=$((n + 1))
   grep -qF "$n $title" "$tmp/flat.txt" || fail "section '$n $title' not in the PDF"
-done < <(sed -n 's/^\\section{\([^}]*\)}.*/\1/p' "$src/report/report.tex")
+done < <(sed -n 's/^\\section{\([^}]*\)}.*/\1/p' "$tmp/report-full.tex")
 [ $n -ge 8 ] || fail "only $n sections found in report.tex"
 
 # Figures: one caption "Figure k:" per figure environment (report.tex's and the generated
 # ones), and every gnuplot picture they input was read by pdflatex.
-figs=$(( $(grep -c '\\begin{figure}' "$src/report/report.tex") + $(grep -c '\\begin{figure}' "$tmp/report/gen/figures.tex") ))
+figs=$(( $(grep -c '\\begin{figure}' "$tmp/report-full.tex") + $(grep -c '\\begin{figure}' "$tmp/report/gen/figures.tex") ))
 plan=$(grep -c '^\[\[figure\]\]' "$src/reproduce/figures.toml")
 [ "$(grep -c '\\begin{figure}' "$tmp/report/gen/figures.tex")" -eq "$plan" ] || fail "figures.tex has not one figure per plan entry"
 for k in $(seq 1 "$figs"); do
   grep -qE "Figure $k: " "$tmp/flat.txt" || fail "no caption 'Figure $k:' ($figs figures expected)"
 done
 grep -qE "Figure $((figs + 1)): " "$tmp/flat.txt" && fail "more than $figs figure captions"
-pictures=$( (grep -o '\\input{[^}]*}' "$tmp/report/gen/figures.tex"; grep -o '\\input{\(mazes\|plot-[a-z]*\)}' "$src/report/report.tex") \
+pictures=$( (grep -o '\\input{[^}]*}' "$tmp/report/gen/figures.tex"; grep -o '\\input{\(mazes\|plot-[a-z]*\|game-[ab]\)}' "$tmp/report-full.tex") \
             | sed 's/\\input{\(.*\)}/\1/')
 # pdflatex's log breaks its lines at 79 characters, so a long path may be split: join them.
 tr -d '\n' < "$tmp/report/report.log" > "$tmp/report.log.joined"
@@ -99,5 +112,19 @@ for row in csv.DictReader(l for l in open(sys.argv[1], newline='') if not l.star
 PY
 )
 [ $confirmed -ge 2 ] || fail "confirm.csv has $confirmed readings (the defaults and best at least)"
+
+# Behaviour (issue 22): every results and gen file hashes as the fingerprint recorded when the
+# layers were reshaped (tests/report/fingerprint.py says what is left out: seal lines, the
+# machine's paths, the commit and the command). A change of behaviour fails here; an intended
+# one regenerates the list (fingerprint.py SOURCE RESULTS REPORT) and says why in its commit.
+expected=$src/tests/data/behaviour/small-job.sha256
+python3 "$src/tests/report/fingerprint.py" "$src" "$tmp/results" "$tmp/report" > "$tmp/fingerprint.sha256"
+python3 "$src/tests/report/fingerprint.py" --diff "$expected" "$tmp/fingerprint.sha256" > "$tmp/fingerprint.diff" \
+  || { head -20 "$tmp/fingerprint.diff" >&2; fail "the small job's outputs differ from $expected ($(wc -l < "$tmp/fingerprint.diff") files)"; }
+# The comparison must see a changed file.
+sed '1s/^./x/' "$tmp/fingerprint.sha256" > "$tmp/fingerprint.wrong"
+if python3 "$src/tests/report/fingerprint.py" --diff "$expected" "$tmp/fingerprint.wrong" > /dev/null; then
+  fail "the fingerprint comparison accepted a changed file"
+fi
 
 echo "report_test: ok ($pages pages, $n sections, $figs figures, $(wc -w <<< "$pictures") pictures)"

@@ -17,7 +17,7 @@ $(GEN)/scale.tex $(GEN)/scale-table.tex $(FIG)/scale-panels.gp &: $(SCALE_DIR)/s
     $(SCALE_PLAN) $(PLAN) report/legends.toml $(BIN)
 	$(BIN) scale tex --plan $(SCALE_PLAN) --study $(SCALE_DIR) --figures $(PLAN) --legends report/legends.toml --out $(GEN)
 
-# The panels file holds the data (from the sealed summary.csv, which scale-tex checked).
+# The panels file holds the data (from the sealed summary.csv, which `scale tex` checked).
 $(FIG)/plot-scale.tex: $(FIG)/scale-panels.gp report/scale.gp $(STYLE)
 	$(VERIFY) $(SCALE_DIR)/summary.csv
 	$(call GNUPLOT,plot-scale,panels='scale-panels.gp') $(abspath report/scale.gp)

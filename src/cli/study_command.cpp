@@ -62,7 +62,7 @@ Action addStudies(CLI::App& app, const std::vector<std::string>& argv) {
     c.run->add_option("--out", f.out, "The study's folder")->required();
     if (uses & study::kUsesSeeds)
       c.run->add_option("--seeds", f.seeds, "Seed range A-B, inclusive, or 'test' (the plan's small set)");
-    if (name == "game")
+    if (uses & study::kUsesReplace)
       c.run->add_flag("--replace", f.replace, "Replace the study the --out folder already holds (all files, or none)");
     addThreadsFlag(c.run, f.threads);
     if (uses & study::kUsesPower) {

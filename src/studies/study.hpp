@@ -56,6 +56,7 @@ enum Uses : unsigned {
   kUsesPower = 1u << 4,
   kUsesSeeds = 1u << 5,
   kUsesPlanStep = 1u << 6,  // has a `plan` step: make variables for runs Makefile.paper makes itself
+  kUsesReplace = 1u << 7,   // takes --replace: writes over the study its --out folder holds
 };
 
 // A flag of the study's own (a value), beside the shared ones.

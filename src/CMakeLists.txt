@@ -55,3 +55,7 @@ add_executable(twofacets cli/main.cpp cli/common_flags.cpp
   cli/verify_command.cpp cli/study_command.cpp)
 target_link_libraries(twofacets PRIVATE twofacets::core CLI11::CLI11 twofacets::warnings)
 set_target_properties(twofacets PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The agent protocol (issue 24): an agent in any language as a process, the environment's side
+# of P6, and the agent's side for C++ agents built against the installed package.
+target_sources(twofacets_core PRIVATE agent/protocol.cpp agent/command.cpp agent/process.cpp agent/session.cpp
+  agent/episodes.cpp agent/external_run.cpp agent/endpoint.cpp)

@@ -6,7 +6,7 @@
 #include "fuzz/where.hpp"
 #include "run/plan.hpp"
 #include "run/sweep.hpp"
-#include "study/point.hpp"
+#include "studies/point.hpp"
 
 namespace twofacets::fuzz {
 

@@ -10,9 +10,11 @@
 #include "fuzz/contract.hpp"
 #include "fuzz/plan_contexts.hpp"
 #include "fuzz/targets.hpp"
-#include "study/cross.hpp"
-#include "study/mechanism_plan.hpp"
-#include "textbook/plan.hpp"
+#include "fuzz/where.hpp"
+#include "run/plan.hpp"
+#include "studies/cross/study.hpp"
+#include "studies/mechanism/plan.hpp"
+#include "studies/textbook/plan.hpp"
 
 namespace twofacets::fuzz {
 namespace {

@@ -142,7 +142,7 @@ Evaluation evaluateClaims(const ClaimsFile& file, TableCache& cache, const Evalu
 // The family step, within each Claim::family (in the results' order): Holm's adjustment of each
 // of the three sets of one-sided p-values, the intervals at Holm's levels, the verdicts, the
 // previous rule's Holm and verdicts, and the power of the whole rule. evaluateClaims ends with
-// it; a study that builds its claims' groups itself (the scale study, the game) calls it the
+// it; a study that builds its claims' groups itself (src/studies/scale, src/studies/game) calls it the
 // same way.
 void adjustWithinFamilies(std::vector<ClaimResult>& results, const Family& family, const EvaluateOptions& options);
 

@@ -1,6 +1,6 @@
 # twofacets::core, the library: everything the command line does is callable from here. Its
 # folders by layer, lowest first; a folder includes only from those listed before it
-# (docs/architecture.md).
+# (maze and env are one layer, the world: maze/optimal's V* and distances use env's moves).
 add_library(twofacets_core
   # core: errors, random streams, threads, seed ranges; io: every file format and the disk's rules
   core/seed_range.cpp
@@ -18,11 +18,11 @@ add_library(twofacets_core
   # the spec's files as parameters; runs, sweeps and their files; the claims engine
   config/settings.cpp config/params.cpp config/spec.cpp
   run/identity.cpp run/results_check.cpp run/run_folder.cpp run/verify.cpp run/runner.cpp run/sweep.cpp run/output.cpp
-  run/plan.cpp run/chunks.cpp run/sweep_job.cpp run/merge.cpp run/reference_runner.cpp run/steps_output.cpp
+  run/plan.cpp run/chunks.cpp run/sweep_job.cpp run/merge.cpp run/reference_runner.cpp run/steps_output.cpp run/steps_table.cpp
   claims/claim.cpp claims/claims_file.cpp claims/epochs_table.cpp claims/per_seed.cpp claims/significance.cpp
   claims/verdict.cpp claims/margin_test.cpp claims/claim_model.cpp claims/rule_power.cpp claims/aa.cpp claims/parallel.cpp
   claims/evaluate.cpp claims/report.cpp
-  claims/curves.cpp claims/root_seed.cpp claims/steps_table.cpp
+  claims/curves.cpp claims/root_seed.cpp
   # the report's parts that are not a study's: figures, claims tables, register, provenance, discussion
   tex/claims_table.cpp tex/register_table.cpp tex/figures.cpp tex/provenance.cpp tex/findings.cpp tex/discussion.cpp
   # the studies: the shared point machinery, then one folder per study (docs/adding-a-study.md)

@@ -58,7 +58,7 @@ twofacets_add_test(claims_test unit
   claims/claims_file_test.cpp claims/epochs_table_test.cpp claims/per_seed_test.cpp claims/verdict_test.cpp
   claims/margin_test_test.cpp claims/claim_model_test.cpp claims/rule_power_test.cpp claims/aa_test.cpp
   claims/curves_test.cpp
-  claims/steps_table_test.cpp)
+  run/steps_table_test.cpp)  # src/run/steps_table.cpp, on the claims fixtures
 target_link_libraries(claims_test PRIVATE nlohmann_json::nlohmann_json)
 
 # The reproduction (ctest -L reproduce): the chunk partition, shards and checks, the plan

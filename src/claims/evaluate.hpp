@@ -11,7 +11,7 @@
 #include "claims/claim.hpp"
 #include "claims/significance.hpp"
 #include "claims/epochs_table.hpp"
-#include "claims/steps_table.hpp"
+#include "run/steps_table.hpp"
 #include "claims/margin_test.hpp"
 #include "claims/rule_power.hpp"
 #include "claims/verdict.hpp"

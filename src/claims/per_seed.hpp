@@ -5,7 +5,7 @@
 
 #include "claims/claim.hpp"
 #include "claims/epochs_table.hpp"
-#include "claims/steps_table.hpp"
+#include "run/steps_table.hpp"
 
 namespace twofacets::claims {
 

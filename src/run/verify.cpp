@@ -9,7 +9,7 @@
 #include "io/json_seal.hpp"
 #include "io/seal.hpp"
 #include "io/staged_files.hpp"
-#include "claims/steps_table.hpp"
+#include "run/steps_table.hpp"
 #include "run/chunks.hpp"
 #include "run/results_check.hpp"
 
@@ -39,7 +39,7 @@ void verifyFile(const fs::path& p, VerifySummary& s) {
       const std::string_view row = body.substr(firstRow, body.find('\n', firstRow) - firstRow);
       const auto c1 = row.find(','), c2 = c1 == std::string_view::npos ? c1 : row.find(',', c1 + 1);
       if (firstRow == 0 || c2 == std::string_view::npos) throw InputError(path + ":2: not a steps.csv row");
-      (void)claims::readStepTable(path, std::string(row.substr(0, c1)), std::string(row.substr(c1 + 1, c2 - c1 - 1)));
+      (void)twofacets::readStepTable(path, std::string(row.substr(0, c1)), std::string(row.substr(c1 + 1, c2 - c1 - 1)));
       ++s.resultPairs;
     }
   } else if (ext == ".json") {

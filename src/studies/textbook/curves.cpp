@@ -19,7 +19,7 @@ const CurvePoint& TextbookCurve::at(long long step) const {
   throw InputError("curves of " + scenario + "/" + agent + ": no row for step " + std::to_string(step));
 }
 
-TextbookCurve computeTextbookCurve(const claims::StepTable& table, long long every, double confidence) {
+TextbookCurve computeTextbookCurve(const twofacets::StepTable& table, long long every, double confidence) {
   const std::size_t n = table.seeds.size();
   if (n < 2) throw InputError(table.path + ": " + std::to_string(n) + " seed(s); the curves' bands need at least 2");
   if (every < 1 || table.steps % every != 0)

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "claims/steps_table.hpp"
+#include "run/steps_table.hpp"
 #include "studies/textbook/plan.hpp"
 
 namespace twofacets::textbook {
@@ -30,7 +30,7 @@ struct TextbookCurve {
 // rather than a bootstrap: a cumulative count over hundreds of steps is close to normal across
 // seeds, the band needs no random stream, and it is exact for the mean when all seeds agree (0
 // width). `every` must divide the table's steps, and the table's seeds must be a range.
-TextbookCurve computeTextbookCurve(const claims::StepTable& table, long long every, double confidence = 0.95);
+TextbookCurve computeTextbookCurve(const twofacets::StepTable& table, long long every, double confidence = 0.95);
 
 inline constexpr const char* kTextbookCurvesHeader = "scenario,agent,first_seed,last_seed,step,mean,low,high";
 inline constexpr const char* kTextbookCurvesFormat = "twofacets textbook-curves v1";

@@ -4,7 +4,7 @@
 // steps.csv, which `twofacets run` makes), `tex` (the report's section).
 #include <map>
 
-#include "claims/steps_table.hpp"
+#include "run/steps_table.hpp"
 #include "core/error.hpp"
 #include "io/files.hpp"
 #include "studies/entry.hpp"
@@ -21,7 +21,7 @@ namespace {
 std::vector<std::string> stepsHashes(const textbook::TextbookPlan& plan, const std::string& results,
                                      const std::string& scenario) {
   std::vector<std::string> out;
-  for (const auto& agent : plan.agents) out.push_back(sha256File(claims::stepsPath(results, scenario, agent)));
+  for (const auto& agent : plan.agents) out.push_back(sha256File(twofacets::stepsPath(results, scenario, agent)));
   return out;
 }
 
@@ -47,7 +47,7 @@ class Textbook final : public Study {
       std::vector<textbook::TextbookCurve> curves;
       std::vector<std::string> hashes;
       for (const auto& agent : plan.agents) {
-        const auto table = claims::readStepTable(claims::stepsPath(f.results, scenario.name, agent), scenario.name, agent);
+        const auto table = twofacets::readStepTable(twofacets::stepsPath(f.results, scenario.name, agent), scenario.name, agent);
         if (table.steps != scenario.budget)
           throw InputError(table.path + ": " + std::to_string(table.steps) + " steps, the scenario's budget is " +
                            std::to_string(scenario.budget) + " (run with another spec?)");

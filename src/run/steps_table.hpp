@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace twofacets::claims {
+namespace twofacets {
 
 struct StepTable {
   std::string path, scenario, agent;
@@ -40,4 +40,4 @@ std::string stepsPath(const std::string& resultsDir, const std::string& scenario
 // ("path:line: ..." for a row, "path: ..." or "manifest path: ..." otherwise).
 StepTable readStepTable(const std::string& path, const std::string& scenario, const std::string& agent);
 
-}  // namespace twofacets::claims
+}  // namespace twofacets

@@ -1,7 +1,7 @@
 // src/claims/steps_table.hpp (steps.csv read back), the goals summaries of claims on time
 // steps (per_seed.hpp), the families of claims (Holm within each, onlyFamilies) and the check
 // of each claim's scenario against the spec (claims_file.hpp checkClaimScenarios).
-#include "claims/steps_table.hpp"
+#include "run/steps_table.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "claims/steps_table.hpp"
+#include "run/steps_table.hpp"
 
 #include <charconv>
 #include <limits>
@@ -9,7 +9,7 @@
 #include "io/seal.hpp"
 #include "run/results_check.hpp"
 
-namespace twofacets::claims {
+namespace twofacets {
 namespace {
 
 template <class T>
@@ -123,4 +123,4 @@ StepTable readStepTable(const std::string& path, const std::string& scenario, co
   return t;
 }
 
-}  // namespace twofacets::claims
+}  // namespace twofacets

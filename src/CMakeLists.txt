@@ -17,7 +17,7 @@ target_sources(twofacets_core PRIVATE
   stats/holm.cpp stats/bootstrap.cpp stats/clopper_pearson.cpp stats/resampled_location.cpp stats/location_bootstrap.cpp
   claims/claim.cpp claims/claims_file.cpp claims/epochs_table.cpp claims/per_seed.cpp claims/significance.cpp
   claims/verdict.cpp claims/margin_test.cpp claims/claim_model.cpp claims/rule_power.cpp claims/aa.cpp claims/parallel.cpp claims/evaluate.cpp claims/report.cpp
-  claims/curves.cpp claims/root_seed.cpp)
+  claims/curves.cpp claims/root_seed.cpp claims/views_tex.cpp)
 target_sources(twofacets_core PRIVATE stats/kaplan_meier.cpp stats/log_rank.cpp stats/z_test.cpp stats/proportion.cpp
   stats/improvement.cpp)  # survival, margins, proportions, aggregate views (issue 21)
 target_sources(twofacets_core PRIVATE claims/steps_table.cpp)  # steps.csv read back (issue 14 item 3)

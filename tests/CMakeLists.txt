@@ -47,7 +47,7 @@ target_link_libraries(stats_oracle_test PRIVATE twofacets::armadillo)
 twofacets_add_test(claims_test unit
   claims/claims_file_test.cpp claims/epochs_table_test.cpp claims/per_seed_test.cpp claims/verdict_test.cpp
   claims/margin_test_test.cpp claims/claim_model_test.cpp claims/rule_power_test.cpp claims/aa_test.cpp
-  claims/curves_test.cpp
+  claims/curves_test.cpp claims/views_tex_test.cpp
   claims/steps_table_test.cpp)
 target_link_libraries(claims_test PRIVATE nlohmann_json::nlohmann_json)
 

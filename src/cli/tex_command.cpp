@@ -5,6 +5,8 @@
 #include <optional>
 
 #include "claims/claims_file.hpp"
+#include "claims/report.hpp"
+#include "claims/views_tex.hpp"
 #include "cli/commands.hpp"
 #include "io/files.hpp"
 #include "io/seal.hpp"
@@ -120,6 +122,15 @@ Action addTex(CLI::App& app) {
       files["claims-textbook-table.tex"] =
           withHeader("Rows of the textbook claims table", inputs, tex::textbookTableTex(textbook, allVerdicts));
       if (aa) files["aa-table.tex"] = withHeader("Rows of the A-vs-A table", o->aa, t.aa);
+      // The verdicts changed by issue 21's rule and the per-seed panels (claims/views_tex.hpp).
+      const std::string json = claims::sidecarPath(o->verdicts);
+      const auto views = claims::claimsViewsTex(all, allVerdicts, unsealCsv(readFileText(o->verdicts), o->verdicts).seal.inputs,
+                                                readFileText(json), json);
+      files["claims.tex"] += views.defs;
+      files["verdict-changes.tex"] = withHeader("Rows of the verdict-change table", inputs, views.changes);
+      files["fig/claims-views.csv"] = sealCsv(views.data, InputsHash().add("format", "twofacets tex claims views v1")
+                                                              .add("claims_sha256", sha256File(json)).hex());
+      files["fig/claims-views-panels.gp"] = views.panels;
     } else if (reg->parsed()) {
       const std::string file = o->registerFile.empty() ? spec + "/ambiguities.md" : o->registerFile;
       const auto t = tex::registerTex(readFileText(file, kSpecFileLimit), file);

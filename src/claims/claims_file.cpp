@@ -270,6 +270,14 @@ ClaimsFile onlyFamilies(const ClaimsFile& file, const std::vector<std::string>& 
 
 ClaimsFile paperFamily(const ClaimsFile& file) { return onlyFamilies(file, {kPaperFamily}, file.path + ": family"); }
 
+ClaimsFile asExploratory(ClaimsFile file, const std::string& family) {
+  for (auto& c : file.claims) {
+    c.family = family;
+    c.confirmatory = false;
+  }
+  return file;
+}
+
 void checkClaimScenarios(const ClaimsFile& file, const std::string& specDir) {
   std::map<std::string, ScenarioParams> resolved;
   for (const auto& c : file.claims) {

@@ -17,6 +17,11 @@ ClaimsFile onlyFamilies(const ClaimsFile& file, const std::vector<std::string>& 
 // The paper's own claims (family "paper"): what the A-vs-A check, the studies and the
 // Discussion work on.
 ClaimsFile paperFamily(const ClaimsFile& file);
+// The claims of `file` as a study's (issue 21 item 9): each labelled with the study's family
+// ("sensitivity", "cross", ...; Holm then runs over them together, as over the one family they
+// came from) and exploratory, since a study tests them at settings no one pre-registered.
+// selectedFamilies (the families they were taken from) is kept.
+ClaimsFile asExploratory(ClaimsFile file, const std::string& family);
 
 // Each claim's scenario resolved in the spec folder (config/spec.hpp): it must exist, a claim
 // on a scenario under the time-step budget (budget.steps > 0, P5: it writes steps.csv) must

@@ -4,6 +4,7 @@
 
 #include "claims/evaluate.hpp"
 #include "claims/report.hpp"
+#include "claims/claims_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/common_flags.hpp"
 #include "core/error.hpp"
@@ -35,7 +36,7 @@ Action addCross(CLI::App& app) {
     if (!o->tex.empty() && o->verdicts.empty()) throw InputError("--tex " + o->tex + ": needs --verdicts (the paper's claims.csv)");
     const ResultsInputs in = resolveResultsFlags(*o, o->powerReplicates, "--power-replicates", true);
     const study::CrossPlan plan = study::loadCrossPlan(o->plan, specDir(o->spec));
-    const claims::ClaimsFile swapped = study::crossClaims(in.claims, plan);
+    const claims::ClaimsFile swapped = claims::asExploratory(study::crossClaims(in.claims, plan), "cross");
     std::optional<twofacets::CsvTable> paper;
     if (!o->verdicts.empty()) paper = twofacets::readCsvTable(o->verdicts);  // before any work: a bad file fails fast
     claims::EvaluateOptions options;

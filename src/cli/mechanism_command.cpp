@@ -23,7 +23,7 @@ Action addMechanism(CLI::App& app, const std::vector<std::string>& argv) {
   return [f, argv, powerFlag]() -> int {
     study::StudyContext ctx = studyContext(*f, argv);
     ctx.seeds = planSeeds(ctx.plan, f->seeds, "--seeds");
-    const auto claimsFile = claims::paperFamily(claims::readClaimsFile(f->claims));  // the studies: the paper's claims
+    const auto claimsFile = claims::asExploratory(claims::paperFamily(claims::readClaimsFile(f->claims)), "mechanism");
     auto plan = study::loadMechanismPlan(f->plan, ctx);
     // The plan's power replicates unless the flag is given: the study shows counts, which the
     // power does not change.

@@ -25,7 +25,7 @@ Action addRobustness(CLI::App& app, const std::vector<std::string>& argv) {
     const bool given = triplesFlag->count() > 0;
     if (given && *triples < 1) throw InputError("--triples " + std::to_string(*triples) + ": must be >= 1");
     study::StudyContext ctx = studyContext(*f, argv);
-    const auto claimsFile = claims::paperFamily(claims::readClaimsFile(f->claims));  // the studies: the paper's claims
+    const auto claimsFile = claims::asExploratory(claims::paperFamily(claims::readClaimsFile(f->claims)), "robustness");
     const auto scenarios = study::scenarioMazes(ctx);
     const auto plan = study::loadRobustnessPlan(f->plan, claimsFile, study::mazeStems(scenarios));
     if (f->seeds.empty()) ctx.seeds = plan.seeds;

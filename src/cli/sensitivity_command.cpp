@@ -86,7 +86,7 @@ Action addSensitivity(CLI::App& app, const std::vector<std::string>& argv) {
   return [f, argv, confirmSeeds]() -> int {
     study::StudyContext ctx = studyContext(*f, argv);
     ctx.seeds = planSeeds(ctx.plan, f->seeds, "--seeds");
-    const auto claimsFile = claims::paperFamily(claims::readClaimsFile(f->claims));  // the studies: the paper's claims
+    const auto claimsFile = claims::asExploratory(claims::paperFamily(claims::readClaimsFile(f->claims)), "sensitivity");
     const auto plan = study::loadSensitivityPlan(f->plan, ctx);
     const SeedRange fresh = !confirmSeeds->empty() ? parseSeedRange(*confirmSeeds, "--confirm-seeds")
                             : f->seeds == "test"   ? plan.confirm.testSeeds

@@ -22,7 +22,7 @@ Action addStochastic(CLI::App& app, const std::vector<std::string>& argv) {
   return [f, argv, powerFlag]() -> int {
     study::StudyContext ctx = studyContext(*f, argv);
     ctx.seeds = planSeeds(ctx.plan, f->seeds, "--seeds");
-    const auto claimsFile = claims::paperFamily(claims::readClaimsFile(f->claims));  // the studies: the paper's claims
+    const auto claimsFile = claims::asExploratory(claims::paperFamily(claims::readClaimsFile(f->claims)), "stochastic");
     auto plan = study::loadStochasticPlan(f->plan, ctx);
     if (powerFlag->count() > 0) plan.powerReplicates = ctx.powerReplicates;
     const auto start = std::chrono::steady_clock::now();

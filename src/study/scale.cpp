@@ -298,6 +298,7 @@ ScaleResult runScale(const StudyContext& ctx, const ScalePlan& plan, const Gener
       c.where = sc.where;
       c.scenario = sc.scenario;
       c.family = "scale";
+      c.confirmatory = false;  // derived from the paper's claims at sizes it never ran
       c.metric = claims::Metric::steps;
       c.summary = claims::Summary::adaptationEpoch;
       c.windows = {{static_cast<int>(protocol.changeEpoch), static_cast<int>(protocol.epochs)}};

@@ -11,6 +11,13 @@ source "$(dirname "$0")/study_script_lib.sh"
 COMMON=(--figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --seeds 0-4 --power-replicates 100)
 sens() { "$BIN" sensitivity --plan "$DATA/plans/tiny_sensitivity.toml" "${COMMON[@]}" "$@"; }
 robust() { "$BIN" robustness --plan "$REPRO/robustness.toml" "${COMMON[@]}" --triples 2 "$@"; }
+# Two claims tables equal but for each row's family and role (a study labels its claims with its
+# own family, exploratory: issue 21 item 9) and the seal's hash, which covers those labels; the
+# seal's line count and inputs must agree.
+unlabelled() {
+  sed -E 's/,(paper|sensitivity|robustness),(confirmatory|exploratory),/,FAMILY,ROLE,/; /^# twofacets-seal/s/ sha256=.*//' "$1"
+}
+same_claims() { cmp -s <(unlabelled "$1") <(unlabelled "$2"); }
 
 
 
@@ -64,7 +71,7 @@ grep -q 'confirmation on seeds 5-9' out.txt && ok "the output reports the confir
   "$BIN" merge --plan "$REPRO/figures.toml" --spec "$SPEC" --out swc --seeds 5-9 2>/dev/null &&
   "$BIN" claims --results swc --claims "$SPEC/claims.toml" --family paper --spec "$SPEC" --out swc.csv --power-replicates 100 --no-mde ||
   fail "sweep/merge/claims of seeds 5-9 failed"
-cmp -s swc.csv s1/confirm/default/claims.csv && ok "confirmed defaults = twofacets claims on seeds 5-9" ||
+same_claims swc.csv s1/confirm/default/claims.csv && ok "confirmed defaults = twofacets claims on seeds 5-9" ||
   fail "confirmed defaults differ from twofacets claims on seeds 5-9"
 
 # The default reading is `twofacets claims` on a sweep of the same seeds (without the MDE search,
@@ -73,8 +80,11 @@ cmp -s swc.csv s1/confirm/default/claims.csv && ok "confirmed defaults = twoface
   "$BIN" merge --plan "$REPRO/figures.toml" --spec "$SPEC" --out sw --seeds 0-4 2>/dev/null &&
   "$BIN" claims --results sw --claims "$SPEC/claims.toml" --family paper --spec "$SPEC" --out sw.csv --power-replicates 100 --no-mde ||
   fail "sweep/merge/claims failed"
-cmp -s sw.csv s1/default/claims.csv && ok "default reading = twofacets claims on a sweep" ||
+same_claims sw.csv s1/default/claims.csv && ok "default reading = twofacets claims on a sweep" ||
   fail "default reading differs from twofacets claims"
+n=$(rows s1/default/claims.csv | wc -l)
+[ "$n" -gt 0 ] && [ "$(grep -c ',sensitivity,exploratory,' s1/default/claims.csv)" -eq "$n" ] &&
+  ok "a reading's claims are the sensitivity family's, exploratory" || fail "a reading's claims are labelled otherwise"
 
 # Resumption: nothing recomputed, the same bytes.
 cp -r s1 s1.before
@@ -122,7 +132,7 @@ awk -F, 'NR > 1 && !/^#/ && ($2 != 2 || $3 + $4 + $5 != 2 || $7 > $6 || $6 > $8)
 for k in 0 1; do
   for m in M1 M2 M3; do "$BIN" maze check "r1/mazes/$k/$m.maze" >/dev/null || fail "r1/mazes/$k/$m.maze invalid"; done
 done
-cmp -s r1/paper/claims.csv s1/default/claims.csv && ok "paper triple = default reading (substitution is the identity)" ||
+same_claims r1/paper/claims.csv s1/default/claims.csv && ok "paper triple = default reading (substitution is the identity)" ||
   fail "paper triple's claims differ from the default reading"
 grep -q '"C7.threshold"' r1/0/manifest.json && ok "the substituted constants are in the manifest" ||
   fail "no substituted constants in r1/0/manifest.json"

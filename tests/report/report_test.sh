@@ -37,14 +37,16 @@ done < <(sed -n 's/^\\section{\([^}]*\)}.*/\1/p' "$src/report/report.tex")
 
 # Figures: one caption "Figure k:" per figure environment (report.tex's and the generated
 # ones), and every gnuplot picture they input was read by pdflatex.
-figs=$(( $(grep -c '\\begin{figure}' "$src/report/report.tex") + $(grep -c '\\begin{figure}' "$tmp/report/gen/figures.tex") ))
+# report.tex inputs report/claims-views.tex (the claims' panels), which holds a figure of its own.
+texsrc=("$src/report/report.tex" "$src/report/claims-views.tex")
+figs=$(( $(cat "${texsrc[@]}" | grep -c '\\begin{figure}') + $(grep -c '\\begin{figure}' "$tmp/report/gen/figures.tex") ))
 plan=$(grep -c '^\[\[figure\]\]' "$src/reproduce/figures.toml")
 [ "$(grep -c '\\begin{figure}' "$tmp/report/gen/figures.tex")" -eq "$plan" ] || fail "figures.tex has not one figure per plan entry"
 for k in $(seq 1 "$figs"); do
   grep -qE "Figure $k: " "$tmp/flat.txt" || fail "no caption 'Figure $k:' ($figs figures expected)"
 done
 grep -qE "Figure $((figs + 1)): " "$tmp/flat.txt" && fail "more than $figs figure captions"
-pictures=$( (grep -o '\\input{[^}]*}' "$tmp/report/gen/figures.tex"; grep -o '\\input{\(mazes\|plot-[a-z]*\)}' "$src/report/report.tex") \
+pictures=$( (grep -o '\\input{[^}]*}' "$tmp/report/gen/figures.tex"; cat "${texsrc[@]}" | grep -o '\\input{\(mazes\|plot-[a-z-]*\)}') \
             | sed 's/\\input{\(.*\)}/\1/')
 # pdflatex's log breaks its lines at 79 characters, so a long path may be split: join them.
 tr -d '\n' < "$tmp/report/report.log" > "$tmp/report.log.joined"

@@ -22,7 +22,7 @@ add_library(twofacets_core
   claims/claim.cpp claims/claims_file.cpp claims/epochs_table.cpp claims/per_seed.cpp claims/significance.cpp
   claims/verdict.cpp claims/margin_test.cpp claims/claim_model.cpp claims/rule_power.cpp claims/aa.cpp claims/parallel.cpp
   claims/evaluate.cpp claims/report.cpp
-  claims/curves.cpp claims/root_seed.cpp
+  claims/curves.cpp claims/root_seed.cpp claims/views_tex.cpp
   # the report's parts that are not a study's: figures, claims tables, register, provenance, discussion
   tex/claims_table.cpp tex/register_table.cpp tex/figures.cpp tex/provenance.cpp tex/findings.cpp tex/discussion.cpp
   # the studies: the shared point machinery, then one folder per study (docs/adding-a-study.md)

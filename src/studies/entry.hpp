@@ -19,7 +19,8 @@ StudyReporter stderrReporter();
 std::string specOf(const std::string& specFlag);
 // --claims, or SPEC/claims.toml.
 std::string claimsFileOf(const RunFlags& flags);
-// The paper's family of --claims (what the maze studies test).
-claims::ClaimsFile paperClaimsOf(const RunFlags& flags);
+// The paper's family of --claims (what the maze studies test), relabelled as the study's own
+// exploratory family (issue 21 item 9: a study point's claims are exploratory).
+claims::ClaimsFile paperClaimsOf(const RunFlags& flags, const std::string& family);
 
 }  // namespace twofacets::study

@@ -25,8 +25,8 @@ std::string claimsFileOf(const RunFlags& flags) {
   return flags.claims.empty() ? specOf(flags.spec) + "/claims.toml" : flags.claims;
 }
 
-claims::ClaimsFile paperClaimsOf(const RunFlags& flags) {
-  return claims::paperFamily(claims::readClaimsFile(claimsFileOf(flags)));
+claims::ClaimsFile paperClaimsOf(const RunFlags& flags, const std::string& family) {
+  return claims::asExploratory(claims::paperFamily(claims::readClaimsFile(claimsFileOf(flags))), family);
 }
 
 namespace {

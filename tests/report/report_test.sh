@@ -52,6 +52,8 @@ studies=$(sed -n 's/^\\input{studies\/\(.*\)}$/\1/p' "$tmp/report/gen/studies.te
 while IFS= read -r line; do
   if [ "$line" = '\tfstudies' ]; then
     for s in $studies; do cat "$src/report/studies/$s.tex"; done
+  elif [ "$line" = '\input{claims-views}' ]; then  # the claims' panels, with a figure of their own
+    cat "$src/report/claims-views.tex"
   else
     printf '%s\n' "$line"
   fi
@@ -74,7 +76,7 @@ for k in $(seq 1 "$figs"); do
   grep -qE "Figure $k: " "$tmp/flat.txt" || fail "no caption 'Figure $k:' ($figs figures expected)"
 done
 grep -qE "Figure $((figs + 1)): " "$tmp/flat.txt" && fail "more than $figs figure captions"
-pictures=$( (grep -o '\\input{[^}]*}' "$tmp/report/gen/figures.tex"; grep -o '\\input{\(mazes\|plot-[a-z]*\|game-[ab]\)}' "$tmp/report-full.tex") \
+pictures=$( (grep -o '\\input{[^}]*}' "$tmp/report/gen/figures.tex"; grep -o '\\input{\(mazes\|plot-[a-z-]*\|game-[ab]\)}' "$tmp/report-full.tex") \
             | sed 's/\\input{\(.*\)}/\1/')
 # pdflatex's log breaks its lines at 79 characters, so a long path may be split: join them.
 tr -d '\n' < "$tmp/report/report.log" > "$tmp/report.log.joined"

@@ -35,7 +35,7 @@ class Cross final : public Study {
     if (f.results.empty()) throw InputError("--results: the cross-comparison reads the runs of its pairs from it");
     const std::string spec = specOf(f.spec);
     const CrossPlan plan = loadCrossPlan(f.plan, spec);
-    const claims::ClaimsFile swapped = crossClaims(claims::readClaimsFile(claimsFileOf(f)), plan);
+    const claims::ClaimsFile swapped = claims::asExploratory(crossClaims(claims::readClaimsFile(claimsFileOf(f)), plan), "cross");
     claims::EvaluateOptions options;
     options.rootSeed = claims::readRootSeed(spec);
     options.powerReplicates = f.powerReplicates;

@@ -29,7 +29,7 @@ class Mechanism final : public Study {
   void run(const RunFlags& f) const override {
     StudyContext ctx = contextOf(f, uses());
     ctx.seeds = planSeeds(ctx.plan, f.seeds, "--seeds");
-    const auto claimsFile = paperClaimsOf(f);
+    const auto claimsFile = paperClaimsOf(f, std::string(name()));
     auto plan = loadMechanismPlan(f.plan, ctx);
     // The plan's power replicates unless the flag is given: the study shows counts, which the
     // power does not change.

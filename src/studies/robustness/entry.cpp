@@ -38,7 +38,7 @@ class Robustness final : public Study {
       if (triples < 1) throw InputError("--triples " + t + ": must be >= 1");
     }
     StudyContext ctx = contextOf(f, uses());
-    const auto claimsFile = paperClaimsOf(f);
+    const auto claimsFile = paperClaimsOf(f, std::string(name()));
     const auto scenarios = scenarioMazes(ctx);
     const auto plan = loadRobustnessPlan(f.plan, claimsFile, mazeStems(scenarios));
     ctx.seeds = f.seeds.empty() ? plan.seeds : planSeeds(ctx.plan, f.seeds, "--seeds");

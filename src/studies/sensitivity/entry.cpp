@@ -33,7 +33,7 @@ class Sensitivity final : public Study {
   void run(const RunFlags& f) const override {
     StudyContext ctx = contextOf(f, uses());
     ctx.seeds = planSeeds(ctx.plan, f.seeds, "--seeds");
-    const auto claimsFile = paperClaimsOf(f);
+    const auto claimsFile = paperClaimsOf(f, std::string(name()));
     const auto plan = loadSensitivityPlan(f.plan, ctx);
     const auto given = f.options.find("--confirm-seeds");
     const SeedRange fresh = given != f.options.end() ? parseSeedRange(given->second, "--confirm-seeds")

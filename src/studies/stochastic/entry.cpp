@@ -26,7 +26,7 @@ class Stochastic final : public Study {
   void run(const RunFlags& f) const override {
     StudyContext ctx = contextOf(f, uses());
     ctx.seeds = planSeeds(ctx.plan, f.seeds, "--seeds");
-    const auto claimsFile = paperClaimsOf(f);
+    const auto claimsFile = paperClaimsOf(f, std::string(name()));
     auto plan = loadStochasticPlan(f.plan, ctx);
     if (f.powerGiven) plan.powerReplicates = ctx.powerReplicates;
     const auto start = std::chrono::steady_clock::now();

@@ -1,4 +1,4 @@
-// src/claims/steps_table.hpp (steps.csv read back), the goals summaries of claims on time
+// src/run/steps_table.hpp (steps.csv read back), the goals summaries of claims on time
 // steps (per_seed.hpp), the families of claims (Holm within each, onlyFamilies) and the check
 // of each claim's scenario against the spec (claims_file.hpp checkClaimScenarios).
 #include "run/steps_table.hpp"

@@ -101,7 +101,7 @@ twofacets_script_test(reproduce_studies_cli_test reproduce 300 reproduce/studies
 twofacets_script_test(reproduce_mechanism_cli_test reproduce 300 reproduce/mechanism_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 # The stochastic mazes (issue 15 item 1): the study on a small plan, alarms recomputed from runs, refusals.
 twofacets_script_test(reproduce_stochastic_test reproduce 300 reproduce/stochastic_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
-# The textbook's figures (issue 14 item 4): textbook-plan, textbook-curves, textbook-tex on runs of
+# The textbook's figures (issue 14 item 4): `textbook plan`, `textbook run`, `textbook tex` on runs of
 # 5 seeds, the curves recomputed from steps.csv, refusals.
 twofacets_script_test(reproduce_textbook_test reproduce 300 reproduce/textbook_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 twofacets_script_test(reproduce_integrity_test reproduce 300 reproduce/integrity_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})

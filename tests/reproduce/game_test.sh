@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The coordination-game study end to end (spec/algorithms.md W8-W9) on the plan's test_seeds:
-# `twofacets game` with one thread and with two gives the same files byte for byte; game-tex
+# `twofacets game` with one thread and with two gives the same files byte for byte; `game tex`
 # writes the report's macros, claims table and panel scripts; a damaged results file is refused.
 set -u
 bin=${1:?usage: game_test.sh TWOFACETS SPEC_DIR REPRODUCE_DIR}
@@ -28,20 +28,20 @@ awk -F, 'NR > 1 && !/^#/ { if ($4 > $3 + 1e-12 || $3 > $5 + 1e-12) bad = 1; r = 
 
 mkdir -p "$tmp/gen"
 "$bin" game tex --plan "$repro/game.toml" --legends "$repro/../report/legends.toml" --study "$tmp/a" --out "$tmp/gen" \
-  || fail "game-tex"
-for f in game.tex game-claims-table.tex fig/game-a.gp fig/game-b.gp; do [ -s "$tmp/gen/$f" ] || fail "game-tex did not write $f"; done
+  || fail "game tex"
+for f in game.tex game-claims-table.tex fig/game-a.gp fig/game-b.gp; do [ -s "$tmp/gen/$f" ] || fail "game tex did not write $f"; done
 for key in G1-verdict G2-verdict G3-verdict dae-recoord q_tmin0.05-recoord rbe-payoff1 seedcount; do
   grep -q "{game}{$key}" "$tmp/gen/game.tex" || fail "game.tex lacks $key"
 done
 [ "$(grep -c '\\\\$' "$tmp/gen/game-claims-table.tex")" -eq 3 ] || fail "the claims table does not have 3 rows"
 
-# One digit of seeds.csv changed: game-tex refuses, exit 2, one line.
+# One digit of seeds.csv changed: `game tex` refuses, exit 2, one line.
 sed -i '3s/,0,/,1,/' "$tmp/b/seeds.csv"
 err=$("$bin" game tex --plan "$repro/game.toml" --legends "$repro/../report/legends.toml" --study "$tmp/b" --out "$tmp/gen2" 2>&1 >/dev/null)
 rc=$?
 [ "$rc" -eq 2 ] || fail "damaged seeds.csv: exit $rc, expected 2 ($err)"
 [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] || fail "damaged seeds.csv: not one line: $err"
-[ ! -e "$tmp/gen2/game.tex" ] || fail "game-tex wrote from a damaged study"
+[ ! -e "$tmp/gen2/game.tex" ] || fail "game tex wrote from a damaged study"
 
 if [ "$failures" -ne 0 ]; then echo "game_test.sh: $failures failure(s)" >&2; exit 1; fi
 echo "game_test.sh: all checks passed"

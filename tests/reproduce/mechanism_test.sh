@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `twofacets mechanism` and `twofacets tex mechanism` end to end (ctest label "reproduce") on
+# `twofacets mechanism run` and `twofacets mechanism tex` end to end (ctest label "reproduce") on
 # tests/data/plans/tiny_mechanism.toml (two floors, one gamma) at 5 seeds: the tables' formats,
 # the confirmation on its own seeds, resumption (nothing recomputed, same bytes), a damaged point
 # computed again, --threads invariance, and one-line errors with exit status 2.

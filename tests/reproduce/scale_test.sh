@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `twofacets scale`, `scale-tex` and `maze generate --size` end to end (ctest label
+# `twofacets scale run`, `scale tex` and `maze generate --size` end to end (ctest label
 # "reproduce"; issue 15 item 3) on tests/data/plans/tiny_scale.toml (sides 7 and 15, 2 triples of
 # 3 seeds): the tables, the claims, measures recomputed from plain `twofacets run`s on the same
 # maze, resumption, --threads invariance, the small set and the report's files. The refusals
@@ -92,7 +92,7 @@ scale --out st --seeds test >/dev/null 2>&1 || fail "scale --seeds test"
 
 # The report's files.
 "$BIN" scale tex --plan "$PLAN" --study sc --figures "$REPRO/figures.toml" --legends "$REPRO/../report/legends.toml" \
-  --spec "$SPEC" --out gen 2>err.txt || fail "scale-tex: $(cat err.txt)"
+  --spec "$SPEC" --out gen 2>err.txt || fail "scale tex: $(cat err.txt)"
 grep -q 'tfdef{scale}{Z1-15-verdict}' gen/scale.tex && grep -q 'tfdef{scale}{15-cap}{22959}' gen/scale.tex &&
   ok "scale.tex defines the verdicts and the protocol" || fail "scale.tex: $(head -5 gen/scale.tex)"
 [ "$(grep -c '\\\\$' gen/scale-table.tex)" -eq 2 ] && ok "scale-table.tex: 2 rows" || fail "scale-table.tex rows"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `twofacets textbook-plan`, `textbook-curves` and `textbook-tex` end to end (ctest label
+# `twofacets textbook plan`, `textbook run` and `textbook tex` end to end (ctest label
 # "reproduce", issue 14 item 4): reproduce/textbook.toml is read; on a small plan written here (both
 # textbook mazes, Dyna-Q and Dyna-Q+, seeds 0-4 from `twofacets run`) the curves file has one row
 # per agent and 10th step, a valid seal, a mean that never falls and equals the mean over seeds
@@ -14,7 +14,7 @@ LEGENDS=$REPRO/../report/legends.toml
 
 # The main plan reads, and names every pair of its scenarios and agents.
 "$BIN" textbook plan --plan "$REPRO/textbook.toml" --legends "$LEGENDS" --spec "$SPEC" --out main >/dev/null 2>err.txt ||
-  fail "textbook-plan on reproduce/textbook.toml: $(cat err.txt)"
+  fail "textbook plan on reproduce/textbook.toml: $(cat err.txt)"
 [ "$(sed -n 's/^TB_SEEDS := //p' main/textbook.mk)" = "0-99" ] && ok "main plan: seeds 0-99" || fail "main plan TB_SEEDS: $(cat main/textbook.mk)"
 [ "$(sed -n 's/^TB_PAIRS := //p' main/textbook.mk | wc -w)" -eq 20 ] && ok "main plan: 20 pairs" || fail "main plan TB_PAIRS"
 
@@ -34,7 +34,7 @@ scenario = "blocking"
 title = "both"
 agents = ["dynaq", "dynaq_plus"]
 TOML
-"$BIN" textbook plan --plan plan.toml --legends "$LEGENDS" --spec "$SPEC" --out gen >/dev/null 2>err.txt || fail "textbook-plan: $(cat err.txt)"
+"$BIN" textbook plan --plan plan.toml --legends "$LEGENDS" --spec "$SPEC" --out gen >/dev/null 2>err.txt || fail "textbook plan: $(cat err.txt)"
 [ "$(sed -n 's/^TB_PAIRS := //p' gen/textbook.mk)" = "blocking/dynaq blocking/dynaq_plus shortcut/dynaq shortcut/dynaq_plus" ] &&
   ok "textbook.mk pairs" || fail "textbook.mk: $(cat gen/textbook.mk)"
 grep -q "^agent2 = 'dynaq_plus'" gen/fig/textbook-blocking-a.gp && grep -q "^change = 1000" gen/fig/textbook-blocking-a.gp &&
@@ -47,7 +47,7 @@ for s in blocking shortcut; do
   done
 done
 "$BIN" textbook run --plan plan.toml --results r --out r/textbook --spec "$SPEC" >/dev/null 2>err.txt ||
-  fail "textbook-curves: $(cat err.txt)"
+  fail "textbook run: $(cat err.txt)"
 for s in blocking shortcut; do
   f=r/textbook/$s.csv
   "$BIN" verify "$f" >/dev/null 2>&1 && ok "$s.csv verifies" || fail "$s.csv does not verify"
@@ -86,7 +86,7 @@ PY
 done
 
 "$BIN" textbook tex --plan plan.toml --legends "$LEGENDS" --results r --study r/textbook --out gen --spec "$SPEC" >/dev/null 2>err.txt ||
-  fail "textbook-tex: $(cat err.txt)"
+  fail "textbook tex: $(cat err.txt)"
 grep -qF '\tfdef{tb}{runs}{20}' gen/textbook.tex && grep -qF '\tfdef{tb}{seeds}{0--4}' gen/textbook.tex &&
   ok "textbook.tex: 20 runs, seeds 0--4" || fail "textbook.tex: $(grep -F 'tb}{runs' gen/textbook.tex)"
 grep -qF '\input{textbook-blocking-a}' gen/textbook-figure-1.tex && grep -qF '\label{fig:textbook-1}' gen/textbook-figure-1.tex &&

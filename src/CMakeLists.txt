@@ -9,6 +9,7 @@ add_library(twofacets_core
   # the mathematics: statistics, mazes, the environment, learners, exploration rules, the detector
   stats/descriptive.cpp stats/t_tests.cpp stats/rank_sum.cpp stats/mann_whitney.cpp stats/wilcoxon.cpp
   stats/holm.cpp stats/bootstrap.cpp stats/clopper_pearson.cpp stats/resampled_location.cpp stats/location_bootstrap.cpp
+  stats/kaplan_meier.cpp stats/log_rank.cpp stats/z_test.cpp stats/proportion.cpp stats/improvement.cpp
   maze/maze.cpp maze/optimal.cpp maze/constraints.cpp maze/generate.cpp maze/slip_values.cpp
   env/environment.cpp
   learn/dyna_model.cpp
@@ -19,8 +20,8 @@ add_library(twofacets_core
   run/identity.cpp run/results_check.cpp run/run_folder.cpp run/verify.cpp run/runner.cpp run/sweep.cpp run/output.cpp
   run/plan.cpp run/chunks.cpp run/sweep_job.cpp run/merge.cpp run/reference_runner.cpp run/steps_output.cpp
   claims/claim.cpp claims/claims_file.cpp claims/epochs_table.cpp claims/per_seed.cpp claims/significance.cpp
-  claims/verdict.cpp claims/power.cpp claims/aa.cpp claims/parallel.cpp claims/evaluate.cpp claims/report.cpp
-  claims/curves.cpp claims/root_seed.cpp claims/steps_table.cpp
+  claims/verdict.cpp claims/margin_test.cpp claims/claim_model.cpp claims/rule_power.cpp claims/aa.cpp claims/parallel.cpp
+  claims/evaluate.cpp claims/report.cpp claims/curves.cpp claims/root_seed.cpp claims/steps_table.cpp
   # the report's parts that are not a study's: figures, claims tables, register, provenance, discussion
   tex/claims_table.cpp tex/register_table.cpp tex/figures.cpp tex/provenance.cpp tex/findings.cpp tex/discussion.cpp
   # the studies: the shared point machinery, then one folder per study (docs/adding-a-study.md)

@@ -3,8 +3,8 @@
 report/gen file, of its content with what is not behaviour taken out, so that a refactoring can
 be checked to leave every number, table and figure script as it was.
 
-Taken out: the seal line of a CSV (`# twofacets-seal ...`: it moves beside the file, and it
-hashes the lines kept); the machine's paths (the source tree, the results and report folders,
+Taken out: the seal of a CSV (a `# twofacets-seal ...` last line, or since the plain CSV the
+NAME.csv.seal file beside it: it hashes the lines kept); the machine's paths (the source tree, the results and report folders,
 written as SRC, RESULTS, REPORT); and in JSON the keys that record the build and the command
 rather than the result (git_commit, version, command, threads, seal, and the hashes of files
 and inputs, which cover those). Left out: the PDFs and pdflatex's logs, the package versions,
@@ -18,7 +18,7 @@ import json
 import os
 import sys
 
-SKIP_SUFFIXES = ('.pdf', '.aux', '.log', '.out', '.toc', '.lock')
+SKIP_SUFFIXES = ('.pdf', '.aux', '.log', '.out', '.toc', '.lock', '.seal')
 SKIP_NAMES = {'versions.txt', 'provenance.tex', 'provenance-runs.tex', 'provenance-commands.tex',
               'provenance-versions.tex'}
 JSON_DROP = {'git_commit', 'version', 'command', 'threads', 'seal', 'outputs', 'inputs_sha256'}

@@ -12,6 +12,12 @@ class LateStates(boltzmann_q.BoltzmannQ):
     previous = 0
     pending = None
 
+    def start(self, agent_seed):
+        # Each seed from nothing: a state left from the seed this process served before would make
+        # the rows depend on which process served which seed, and so on the thread schedule.
+        super().start(agent_seed)
+        self.previous, self.pending = 0, None
+
     def learn(self, reward, next_state, terminated):
         self.pending, self.previous = self.previous, next_state
         super().learn(reward, self.pending, terminated)

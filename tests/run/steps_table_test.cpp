@@ -14,7 +14,7 @@
 #include "claims/evaluate.hpp"
 #include "claims/per_seed.hpp"
 #include "claims/report.hpp"
-#include "claims_test_util.hpp"
+#include "claims/claims_test_util.hpp"
 #include "io/files.hpp"
 #include "io/json_seal.hpp"
 #include "io/seal.hpp"

@@ -14,6 +14,7 @@
 #include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
 
+#include "core/error.hpp"
 #include "detect/calibration.hpp"
 #include "detect/detector.hpp"
 #include "detect/statistics.hpp"
@@ -126,6 +127,50 @@ TEST(PrintedDetector, ItsFalsePositiveRateOnStationaryStreamsIsRecorded) {
       std::printf(",%.4f", r.rate);
     }
     std::printf("\n");
+  }
+}
+
+// Issue 21 item 10: at one fixed scale per stream, the printed test's rate falls as the scale
+// grows (its bound is in the fourth power of the unit, its statistic in the first), while the
+// calibrated test keeps its level at every scale. Bounds at the 1 - 1e-6 Clopper-Pearson level.
+TEST(PrintedDetector, ItsRateFallsWithTheStreamsScaleWhileTheCalibratedTestsDoesNot) {
+  constexpr double kStrict = 1 - 1e-6;
+  const double sds[] = {0.1, 0.3, 1, 3, 10};
+  std::uint64_t seed = kSeed + 3000;
+  ProportionInterval previous{1, 1};
+  for (double sd : sds) {
+    CalibrationParams printed = cell(DetectorTest::AsPrinted, 0.05, 3, seed++);
+    printed.sd = sd;
+    const CalibrationResult r = calibrate(printed);
+    const auto ci = clopperPearson(r.rejections, static_cast<std::uint64_t>(kTrials), kStrict);
+    std::printf("as-printed, alpha 0.05, k 3, sd %g: rate %.5f\n", sd, r.rate);
+    EXPECT_LT(ci.high, previous.low) << "sd " << sd << ": rate " << r.rate << " not below the previous scale's";
+    previous = ci;
+    CalibrationParams calibrated = cell(DetectorTest::Calibrated, 0.05, 3, seed++);
+    calibrated.sd = sd;
+    const CalibrationResult c = calibrate(calibrated);
+    EXPECT_TRUE(clopperPearson(c.rejections, static_cast<std::uint64_t>(kTrials), kStrict).contains(0.05))
+        << "calibrated at sd " << sd << ": rate " << c.rate;
+  }
+}
+
+// A fixed scale replaces the drawn sd and nothing else: the same stream's draws, so the
+// standardised observations are the default's.
+TEST(GaussianStream, AFixedScaleKeepsTheStreamsDraws) {
+  std::vector<double> mixed(13), fixed(13);
+  Rng a = makeStream(kSeed, "calibrate", "test", 0), b = makeStream(kSeed, "calibrate", "test", 0);
+  for (int i = 0; i < 50; ++i) {
+    const StreamDraw d = drawGaussianStream(a, mixed);
+    const StreamDraw f = drawGaussianStream(b, fixed, 2.5);
+    ASSERT_EQ(f.mean, d.mean);
+    ASSERT_EQ(f.sd, 2.5);
+    for (std::size_t j = 0; j < mixed.size(); ++j)
+      ASSERT_NEAR((fixed[j] - f.mean) / 2.5, (mixed[j] - d.mean) / d.sd, 1e-9 * (1 + std::abs(mixed[j] - d.mean) / d.sd));
+  }
+  CalibrationParams bad = cell(DetectorTest::AsPrinted, 0.05, 3, kSeed);
+  for (double sd : {0.0, -1.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    bad.sd = sd;
+    EXPECT_THROW(validate(bad), InputError) << sd;
   }
 }
 

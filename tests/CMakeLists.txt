@@ -87,6 +87,8 @@ set(repro ${PROJECT_SOURCE_DIR}/reproduce)
 twofacets_script_test(cli_test unit 120 cli/cli_test.sh $<TARGET_FILE:twofacets> ${spec})
 # Half-written outputs (issue 23, O8): run and curves killed at each rename (strace), then run
 # again; ulimit -f; run --replace across protocols; maze generate over triples.
+# tex findings: the audit numbers from epochs.csv, false alarms per epoch and run (issue 21 item 10).
+twofacets_script_test(findings_test unit 120 tex/findings_test.sh $<TARGET_FILE:twofacets> ${spec})
 twofacets_script_test(commit_kill_test unit 300 cli/commit_kill_test.sh $<TARGET_FILE:twofacets> ${spec})
 twofacets_script_test(stats_cli_test unit 120 cli/stats_cli_test.sh $<TARGET_FILE:twofacets> ${data}/claims ${spec}
                       $<TARGET_FILE:twofacets_seal_fixtures>)

@@ -78,6 +78,9 @@ struct Claim {
   // The test of the claim as first registered (2026-12-12), when issue 21 changed it: the
   // previous rule's verdict is computed with it for the report's table of changed verdicts.
   std::optional<Test> previousTest;
+  // What one unit's number is, for a claim built in code whose measure the summaries above do not
+  // describe (the scale study's epochs after the change, per maze); empty: from the summary.
+  std::string unitValueText;
   // summary = adaptation_epoch only
   int optimalSteps = 0;
   double tolerance = 0.0;

@@ -64,10 +64,12 @@ std::string effectDefinition(const Claim& c) {
                           : c.estimand == Estimand::share ? "mean"
                           : c.estimand == Estimand::median ? "median"
                                                            : "mean";
-  const std::string what = loc + " over seeds of the per-seed " + perSeedText(c);
+  const std::string unit = unitName(c.unit);
+  const std::string what =
+      loc + " over " + unit + "s of the per-" + unit + " " + (c.unitValueText.empty() ? perSeedText(c) : c.unitValueText);
   switch (c.kind) {
     case Kind::compare:
-      return what + ", " + c.agents[0] + " minus " + c.agents[1] + (c.pairing == Pairing::paired ? " (paired by seed)" : "");
+      return what + ", " + c.agents[0] + " minus " + c.agents[1] + (c.pairing == Pairing::paired ? " (paired by " + unit + ")" : "");
     case Kind::threshold: return what + ", " + c.agents[0] + ", minus the threshold " + number(c.threshold);
     case Kind::within: return what + ", " + c.agents[0];
   }

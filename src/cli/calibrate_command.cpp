@@ -1,5 +1,6 @@
 #include <charconv>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
 #include "cli/commands.hpp"
@@ -22,6 +23,7 @@ struct CalibrateOptions {
   std::vector<std::string> variants{"calibrated"};
   std::string out;
   int memory = 0;
+  std::vector<double> sds;
 };
 }  // namespace
 
@@ -38,6 +40,11 @@ Action addCalibrate(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed of the trial stream, a whole number >= 0")->capture_default_str();
   cmd->add_option("--variant", o->variants, "calibrated (t test of window vs memory) or as-printed (Fig. 7); several allowed")
       ->capture_default_str()
+      ->allow_extra_args();
+  withNumberCheck(cmd->add_option("--sd", o->sds,
+                                  "Fix every stream's sd at each value given, one row per variant, level and sd "
+                                  "(default: sd log-uniform in [0.01, 100))"),
+                  finiteNumberCheck())
       ->allow_extra_args();
   cmd->add_option("--out", o->out, "Output CSV (sealed, written atomically; default: standard output)");
   // Given or not, not a sentinel value: --memory 0 is refused like any other bad length.
@@ -67,19 +74,26 @@ Action addCalibrate(CLI::App& app) {
       }
       for (double a : o->alphas) {
         p.alpha = a;
-        validate(p);  // every cell is refused before any is computed
-        cells.push_back(p);
+        std::vector<std::optional<double>> sds;
+        for (double sd : o->sds) sds.emplace_back(sd);
+        if (sds.empty()) sds.emplace_back(std::nullopt);
+        for (const auto& sd : sds) {
+          p.sd = sd;
+          validate(p);  // every cell is refused before any is computed
+          cells.push_back(p);
+        }
       }
     }
     std::string body = std::string(kCalibrationHeader) + "\n";
     InputsHash inputs;
-    inputs.add("format", "twofacets calibrate v1");
+    inputs.add("format", "twofacets calibrate v2");  // v2: sd_low, sd_high
     for (const auto& c : cells) {
       const std::string csv = calibrationCsv(calibrate(c));
       body += csv.substr(csv.find('\n') + 1);
       inputs.add("cell", std::string(toString(c.variant)) + " alpha " + formatDouble(c.alpha) + " window " +
                              std::to_string(c.window) + " memory " + std::to_string(c.memory) + " trials " +
-                             std::to_string(c.trials) + " seed " + std::to_string(c.seed));
+                             std::to_string(c.trials) + " seed " + std::to_string(c.seed) +
+                             (c.sd ? " sd " + formatDouble(*c.sd) : std::string()));
     }
     const std::string sealed = sealCsv(std::move(body), inputs.hex());
     if (o->out.empty()) {

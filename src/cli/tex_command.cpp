@@ -29,7 +29,8 @@ namespace {
 
 struct TexOptions {
   std::string out, spec, figures = "reproduce/figures.toml", legends = "report/legends.toml";
-  std::string verdicts, claims, aa, registerFile, versions, command, date, findings, results, calibration, study;
+  std::string verdicts, claims, aa, registerFile, versions, command, date, findings, results, study;
+  std::vector<std::string> calibration;
   std::vector<std::string> manifests, values;
   std::string facets, confirm, shares;
 };
@@ -72,7 +73,9 @@ Action addTex(CLI::App& app) {
   auto* find = cmd->add_subcommand("findings", "findings.tex: the numbers the audit findings quote");
   find->add_option("--findings", o->findings, "Findings file (report/findings.toml)")->required();
   addResultsFlag(find, o->results);
-  find->add_option("--calibration", o->calibration, "Concatenated `twofacets calibrate` CSV")->required();
+  find->add_option("--calibration", o->calibration, "`twofacets calibrate` CSV files (the default mix of scales first)")
+      ->required()
+      ->allow_extra_args();
   outOption(find);
   auto* disc = cmd->add_subcommand("discussion", "discussion.tex, discussion-table.tex: the claims by facet of the thesis");
   disc->add_option("--facets", o->facets, "Facets file (report/facets.toml)")->required();

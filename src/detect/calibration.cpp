@@ -20,11 +20,13 @@ void validate(const CalibrationParams& p) {
     bad("--memory", std::to_string(p.memory), "the calibrated test needs window + memory >= 3");
   if (p.trials < 1) bad("--trials", std::to_string(p.trials), "must be at least 1");
   if (!std::isfinite(p.shift)) bad("shift", formatDouble(p.shift), "must be finite");
+  if (p.sd && !(std::isfinite(*p.sd) && *p.sd > 0)) bad("--sd", formatDouble(*p.sd), "must be a positive finite number");
 }
 
-StreamDraw drawGaussianStream(Rng& rng, std::span<double> out) {
-  static const double logLow = std::log(0.01), logHigh = std::log(100.0);
-  const StreamDraw d{uniformIn(rng, -10.0, 10.0), std::exp(uniformIn(rng, logLow, logHigh))};
+StreamDraw drawGaussianStream(Rng& rng, std::span<double> out, std::optional<double> fixedSd) {
+  static const double logLow = std::log(kStreamSdLow), logHigh = std::log(kStreamSdHigh);
+  StreamDraw d{uniformIn(rng, -10.0, 10.0), std::exp(uniformIn(rng, logLow, logHigh))};
+  if (fixedSd) d.sd = *fixedSd;
   for (double& x : out) x = d.mean + d.sd * standardNormal(rng);
   return d;
 }
@@ -44,7 +46,7 @@ CalibrationResult calibrate(const CalibrationParams& p) {
   Rng rng = makeStream(p.seed, "calibrate", toString(p.variant), 0);
   CalibrationResult r{p, 0, 0, {0, 0}};
   for (std::int64_t trial = 0; trial < p.trials; ++trial) {
-    const StreamDraw d = drawGaussianStream(rng, obs);
+    const StreamDraw d = drawGaussianStream(rng, obs, p.sd);
     for (std::size_t i = m; i < m + k; ++i) obs[i] += p.shift * d.sd;
     detector.clear(0);
     bool rejects = false;
@@ -69,7 +71,8 @@ std::string calibrationCsv(const CalibrationResult& r) {
   return std::string(kCalibrationHeader) + "\n" + std::string(toString(p.variant)) + "," +
          formatDouble(p.alpha) + "," + std::to_string(p.window) + "," + std::to_string(p.trials) + "," +
          std::to_string(r.rejections) + "," + formatDouble(r.rate) + "," + formatDouble(r.ci.low) + "," +
-         formatDouble(r.ci.high) + "\n";
+         formatDouble(r.ci.high) + "," + formatDouble(p.sd ? *p.sd : kStreamSdLow) + "," +
+         formatDouble(p.sd ? *p.sd : kStreamSdHigh) + "\n";
 }
 
 }  // namespace twofacets

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "io/csv_table.hpp"
 #include "io/latex.hpp"
+#include "stats/clopper_pearson.hpp"
 
 namespace twofacets::tex {
 
@@ -20,7 +21,12 @@ struct Finding {
   int first = 0, last = 0;
   double scale = 1.0;
   int digits = 3;
+  bool perRun = false;  // per = "run": the share of seeds with the indicator in any epoch of the range
 };
+
+// The indicator columns: 1 for an epoch that hit the cap; 1 for an epoch with at least one
+// detection (the detector's alarms, false in epochs before the change).
+bool isIndicator(const std::string& column) { return column == "capped" || column == "alarmed"; }
 
 std::vector<Finding> readFindings(const std::string& file) {
   const toml::value root = parseTomlFile(file, file + ": cannot open findings file");
@@ -31,7 +37,7 @@ std::vector<Finding> readFindings(const std::string& file) {
   std::vector<Finding> out;
   for (const toml::value* v : tables) {
     const TomlTable t{*v, file, "[[finding]]"};
-    t.allowOnly({"key", "scenario", "agent", "column", "epochs", "scale", "digits", "what"});
+    t.allowOnly({"key", "scenario", "agent", "column", "epochs", "scale", "digits", "what", "per"});
     Finding f;
     f.where = t.where();
     f.key = t.text("key");
@@ -52,6 +58,12 @@ std::vector<Finding> readFindings(const std::string& file) {
       if (!(f.scale > 0)) t.fail(t.get("scale"), "'scale' must be a positive number");
     }
     if (t.has("digits")) f.digits = static_cast<int>(t.integer("digits", 1, 10));
+    if (t.has("per")) {
+      f.perRun = t.choice("per", {"epoch", "run"}) == "run";
+      if (f.perRun && !isIndicator(f.column))
+        t.fail(t.get("per"), "per = \"run\" counts the seeds with an event: column must be capped or alarmed, not '" +
+                                 f.column + "'");
+    }
     out.push_back(f);
   }
   return out;
@@ -70,47 +82,78 @@ std::string findingsTex(const std::string& findingsFile, const std::string& resu
       it = tables.emplace(path, csvTableOf(std::string(checked.body()), path)).first;
     }
     const CsvTable& t = it->second;
-    const bool capped = f.column == "capped";  // 1 for an epoch that hit the cap
-    const std::size_t col = t.column(capped ? "reached_goal" : f.column);
-    const std::size_t epochCol = t.column("epoch");
+    const std::size_t col = t.column(f.column == "capped" ? "reached_goal" : f.column == "alarmed" ? "detections" : f.column);
+    auto value = [&](std::size_t r) {
+      const double v = t.number(r, t.header[col]);
+      return f.column == "capped" ? 1.0 - v : f.column == "alarmed" ? (v > 0 ? 1.0 : 0.0) : v;
+    };
+    const std::size_t epochCol = t.column("epoch"), seedCol = t.column("seed");
     double sum = 0.0;
     std::size_t n = 0;
+    std::map<double, double> anyOfSeed;  // per = run: seed -> 1 if any epoch of the range has it
     for (std::size_t r = 0; r < t.rows.size(); ++r) {
       const double epoch = t.number(r, t.header[epochCol]);
       if (epoch < f.first || epoch > f.last) continue;
-      const double v = t.number(r, t.header[col]);
-      sum += capped ? 1.0 - v : v;
+      const double v = value(r);
+      sum += v;
       ++n;
+      double& any = anyOfSeed[t.number(r, t.header[seedCol])];
+      any = std::max(any, v);
     }
     if (n == 0) throw InputError(f.where + ": no rows of " + path + " in epochs " + std::to_string(f.first) + "-" +
                                  std::to_string(f.last));
-    out += define("finding", f.key, number(f.scale * sum / static_cast<double>(n), f.digits));
+    if (f.perRun) {
+      std::uint64_t events = 0;
+      for (const auto& [seed, any] : anyOfSeed) events += any > 0 ? 1 : 0;
+      const auto runs = static_cast<std::uint64_t>(anyOfSeed.size());
+      const auto ci = stats::clopperPearson(events, runs, 0.95);
+      out += define("finding", f.key, number(f.scale * static_cast<double>(events) / static_cast<double>(runs), f.digits));
+      std::string interval = std::string("[") + number(f.scale * ci.low, f.digits);
+      interval += ", ";
+      interval += number(f.scale * ci.high, f.digits);
+      interval += "]";
+      out += define("finding", f.key + "-ci", interval);
+      out += define("finding", f.key + "-runs", std::to_string(runs));
+    } else {
+      out += define("finding", f.key, number(f.scale * sum / static_cast<double>(n), f.digits));
+    }
     out += define("finding", f.key + "-epochs",
                   f.first == f.last ? std::to_string(f.first) : std::to_string(f.first) + "--" + std::to_string(f.last));
   }
   return out;
 }
 
-std::string calibrationTex(const std::string& calibrationCsv) {
-  const CsvTable t = readCsvTable(calibrationCsv);
-  std::string out = header("Detector false-positive rates", calibrationCsv);
+std::string calibrationTex(const std::vector<std::string>& calibrationCsvs) {
+  if (calibrationCsvs.empty()) throw InputError("--calibration: no file given");
+  std::string out;
   std::map<std::string, std::pair<double, double>> range;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    const std::string variant = t.text(r, "variant");
-    const std::string key = variant + "-" + number(t.number(r, "alpha"));
-    const double rate = t.number(r, "rate");
-    out += define("cal", key, number(rate));
-    out += define("cal", key + "-ci", std::string("[") + number(t.number(r, "ci_low")) + ", " + number(t.number(r, "ci_high")) + "]");
-    auto [pos, fresh] = range.emplace(variant, std::make_pair(rate, rate));
-    if (!fresh) pos->second = {std::min(pos->second.first, rate), std::max(pos->second.second, rate)};
+  std::string trials, window;
+  for (const auto& file : calibrationCsvs) {
+    const CsvTable t = readCsvTable(file);
+    if (t.rows.empty()) throw InputError(file + ": no rows");
+    out += header("Detector false-positive rates", file);
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      const std::string variant = t.text(r, "variant");
+      // A fixed sd (issue 21 item 10) names its row "<variant>-<alpha>-sd-<sd>"; the default
+      // mix of scales alone makes the range over levels.
+      const double low = t.number(r, "sd_low"), high = t.number(r, "sd_high");
+      const std::string key = variant + "-" + number(t.number(r, "alpha")) + (low == high ? "-sd-" + number(low) : "");
+      const double rate = t.number(r, "rate");
+      out += define("cal", key, number(rate));
+      out += define("cal", key + "-ci", std::string("[") + number(t.number(r, "ci_low")) + ", " + number(t.number(r, "ci_high")) + "]");
+      if (low == high) continue;
+      auto [pos, fresh] = range.emplace(variant, std::make_pair(rate, rate));
+      if (!fresh) pos->second = {std::min(pos->second.first, rate), std::max(pos->second.second, rate)};
+      if (trials.empty()) trials = t.text(r, "trials"), window = t.text(r, "window");
+    }
   }
-  if (t.rows.empty()) throw InputError(calibrationCsv + ": no rows");
+  if (trials.empty()) throw InputError(calibrationCsvs.front() + ": no row of the default mix of scales (sd_low < sd_high)");
   for (const auto& [variant, mm] : range) {
     out += define("cal", variant + "-min", number(mm.first));
     out += define("cal", variant + "-max", number(mm.second));
   }
-  out += define("cal", "trials", t.text(0, "trials"));
-  out += define("cal", "window", t.text(0, "window"));
+  out += define("cal", "trials", trials);
+  out += define("cal", "window", window);
   return out;
 }
 

@@ -5,6 +5,7 @@
 //  - the detector calibration (the concatenated output of `twofacets calibrate` runs) gives
 //    the false-positive rate of each variant at each alpha.
 #include <string>
+#include <vector>
 
 namespace twofacets::tex {
 
@@ -14,7 +15,9 @@ namespace twofacets::tex {
 std::string findingsTex(const std::string& findingsFile, const std::string& resultsDir);
 
 // \tfdef{cal}{<variant>-<alpha>}{rate}, ...{cal}{<variant>-<alpha>-ci}{[low, high]}, and the
-// range of each variant's rate over the alphas ({cal}{<variant>-min}, -max), and trials.
-std::string calibrationTex(const std::string& calibrationCsv);
+// range of each variant's rate over the alphas ({cal}{<variant>-min}, -max), and trials, from
+// the rows of the default mix of scales; a row of one fixed sd is {cal}{<variant>-<alpha>-sd-<sd>}
+// (and -ci). The files are `twofacets calibrate` outputs, read in order.
+std::string calibrationTex(const std::vector<std::string>& calibrationCsvs);
 
 }  // namespace twofacets::tex

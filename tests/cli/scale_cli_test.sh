@@ -33,11 +33,11 @@ expect_error 'bad_side.toml:[0-9]+:[0-9]+: .*maze side 16 must be odd' "a bad si
 sed 's/^measure = "shortcut_epochs"/measure = "readapt_epochs"/' "$PLAN" >bad_measure.toml
 expect_error 'bad_measure.toml:[0-9]+:[0-9]+: .*changes to M3' "a measure of the other scenario" \
   "$BIN" scale run --plan bad_measure.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" --spec "$SPEC" --out x3
-# A claim needs 2 runs an agent at each of its sides: one test seed on one triple is refused when
-# the plan is read, before any point is computed (issue 23).
-sed 's/^test_seeds = "0-1"/test_seeds = "1-1"/' "$PLAN" >one_seed.toml
-expect_error 'one_seed.toml:[0-9]+:[0-9]+: side 15 gives claim .* one run of each agent under test_seeds' \
-  "one test seed" "$BIN" scale run --plan one_seed.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" \
+# A claim's unit is the maze: one test triple at a claim's side is refused when the plan is read,
+# before any point is computed (issues 21 and 23).
+sed 's/^test_mazes = 2/test_mazes = 1/' "$PLAN" >one_seed.toml
+expect_error 'one_seed.toml:[0-9]+:[0-9]+: side 15 gives claim .* one maze under test_mazes' \
+  "one test maze" "$BIN" scale run --plan one_seed.toml --figures "$REPRO/figures.toml" --claims "$SPEC/claims.toml" \
   --spec "$SPEC" --out x4 --seeds test
 # A claim comparing an agent with itself (issue 23).
 sed 's/^agents = \["rbe", "dae"\]/agents = ["rbe", "rbe"]/' "$PLAN" >self.toml

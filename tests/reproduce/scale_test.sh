@@ -29,10 +29,19 @@ ids=$(rows sc/claims.csv | cut -d, -f1 | paste -sd' ')
 # claims.csv by column name (statements are quoted and may hold commas).
 col() { python3 -c "import csv,sys; print('\n'.join(r[sys.argv[1]] for r in csv.DictReader(l for l in open('sc/claims.csv') if not l.startswith('#'))))" "$1"; }
 col family | grep -v '^scale$' && fail "a claim outside family scale" || ok "family scale"
-# n_seeds is the runs pooled per agent (2 triples x 3 seeds).
-col n_seeds | grep -qv '^6$' && fail "n_seeds is not 6" || ok "n_seeds 6"
-# The runs' times are censored at the horizon: the restricted mean of each claim (issue 21).
-col estimand | grep -qv '^rmst$' && fail "a scale claim's estimand is not rmst" || ok "scale claims on the restricted mean"
+# The unit is the maze (issue 21 item 9): n_seeds counts the units, 2 triples, the agents paired
+# by them, the estimand the mean over mazes of each maze's restricted mean.
+col n_seeds | grep -qv '^2$' && fail "n_seeds is not 2 (mazes)" || ok "n_seeds 2 (mazes)"
+col unit | grep -qv '^maze$' && fail "a scale claim's unit is not the maze" || ok "unit maze"
+col pairing | grep -qv '^paired$' && fail "a scale claim is not paired by maze" || ok "paired by maze"
+col estimand | grep -qv '^mean$' && fail "a scale claim's estimand is not the mean" || ok "estimand mean (of restricted means)"
+# The effect is the mean over mazes of the difference of the per-maze means, from runs.csv.
+want=$(rows sc/runs.csv | awk -F, '$1 == 15 && $3 == "S2" && ($4 == "rbe" || $4 == "dae") {
+    s[$4 "," $2] += $9; n[$4 "," $2]++ }
+    END { d = 0; for (k = 0; k < 2; k++) d += s["rbe," k] / n["rbe," k] - s["dae," k] / n["dae," k]; printf "%.6f", d / 2 }')
+got=$(col effect | head -1)
+python3 -c "import sys; sys.exit(abs(float('$got') - float('$want')) > 1e-6)" && ok "Z1-15's effect from runs.csv ($want)" ||
+  fail "Z1-15's effect $got, from runs.csv $want"
 for k in 0 1; do
   "$BIN" maze check-triple sc/mazes/15/$k >/dev/null 2>err.txt || fail "check-triple 15/$k: $(cat err.txt)"
 done

@@ -66,9 +66,13 @@ ScaleClaim readClaim(const TomlTable& t, const Plan& figures, const std::vector<
   const std::string direction = t.text("direction");
   if (direction != "less" && direction != "greater") t.fail(t.get("direction"), "direction must be less or greater");
   c.direction = direction == "less" ? claims::Direction::less : claims::Direction::greater;
+  // Issue 21 item 9: the unit is the maze (the maze decides the outcome, so its seeds are not
+  // independent replicates); the two agents ran on the same triples, so the mazes are pairs.
   const std::string test = t.text("test");
-  if (test != "mann-whitney" && test != "welch") t.fail(t.get("test"), "test must be mann-whitney or welch");
-  c.test = test == "welch" ? claims::Test::welch : claims::Test::mannWhitney;
+  if (test != "paired_t")
+    t.fail(t.get("test"), "test must be paired_t (the per-maze restricted means of the two agents, paired by maze), not '" +
+                              test + "'");
+  c.test = claims::Test::pairedT;
   const auto& sides = t.get("sides");
   if (!sides.is_array() || sides.as_array().empty()) t.fail(sides, "key 'sides' must be a non-empty array of sides");
   for (const auto& v : sides.as_array()) {
@@ -83,24 +87,20 @@ ScaleClaim readClaim(const TomlTable& t, const Plan& figures, const std::vector<
   return c;
 }
 
-// A claim compares two samples of runs per side (triples x seeds of each agent): each needs at
-// least two, under the plan's seeds and under its test set, checked here so that a plan that
-// cannot be judged is refused before any point is computed.
+// A claim compares the two agents over a side's mazes (the unit): it needs at least two mazes,
+// under the plan's set and under its test set, checked here so that a plan that cannot be
+// judged is refused before any point is computed.
 void requireRunsForClaim(const ScaleClaim& c, const std::vector<ScaleSize>& sizes,
                          const std::vector<const toml::value*>& sizeTables, const std::string& path) {
   for (std::size_t i = 0; i < sizes.size(); ++i) {
     const ScaleSize& s = sizes[i];
     if (std::find(c.sides.begin(), c.sides.end(), s.side) == c.sides.end()) continue;
     const TomlTable st{*sizeTables.at(i), path, "[[size]]"};
-    // min(.., 2): the count alone matters below 2, and the product cannot overflow.
-    const std::pair<const char*, std::uint64_t> sets[] = {
-        {"seeds", s.mazes * std::min<std::uint64_t>(s.seeds.count(), 2)},
-        {"test_seeds", s.testMazes * std::min<std::uint64_t>(s.testSeeds.count(), 2)}};
-    for (const auto& [key, runs] : sets)
-      if (runs < 2)
-        st.fail(st.get(key), "side " + std::to_string(s.side) + " gives claim " + c.id +
-                                 " one run of each agent under " + key + " (1 maze x 1 seed); a claim compares at "
-                                 "least 2 runs an agent");
+    const std::pair<const char*, std::uint64_t> sets[] = {{"mazes", s.mazes}, {"test_mazes", s.testMazes}};
+    for (const auto& [key, mazes] : sets)
+      if (mazes < 2)
+        st.fail(st.get(key), "side " + std::to_string(s.side) + " gives claim " + c.id + " one maze under " + key +
+                                 "; its unit is the maze, and a paired comparison needs at least 2");
   }
 }
 

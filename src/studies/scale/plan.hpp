@@ -45,7 +45,7 @@ struct ScaleClaim {
   std::vector<std::string> agents;  // two: the claim compares the first with the second
   ScaleMeasure measure = ScaleMeasure::readaptEpochs;
   claims::Direction direction = claims::Direction::less;
-  claims::Test test = claims::Test::mannWhitney;
+  claims::Test test = claims::Test::pairedT;
   std::vector<int> sides;
 };
 

@@ -103,6 +103,27 @@ std::vector<const ScaleRun*> runsOf(const std::vector<ScaleRun>& runs, int side,
 
 }  // namespace
 
+std::vector<MazeUnit> mazeUnits(const std::vector<ScaleRun>& runs, int side, const std::string& scenario,
+                                const std::string& agent) {
+  std::map<std::uint64_t, std::vector<const ScaleRun*>> byTriple;
+  for (const ScaleRun* r : runsOf(runs, side, scenario, agent)) byTriple[r->triple].push_back(r);
+  std::vector<MazeUnit> out;
+  for (const auto& [triple, group] : byTriple) {
+    MazeUnit u;
+    u.triple = triple;
+    u.runs = group.size();
+    double sum = 0, events = 0;
+    for (const ScaleRun* r : group) {
+      sum += r->epochsAfterChange;
+      events += r->found ? 1 : 0;
+    }
+    u.restrictedMean = sum / static_cast<double>(u.runs);
+    u.eventShare = events / static_cast<double>(u.runs);
+    out.push_back(u);
+  }
+  return out;
+}
+
 ScaleRun measureRun(const ScalePlan& plan, const ScaledProtocol& protocol, ScaleMeasure measure, int shortestBefore,
                     int shortestAfter, const SeedResult& result, int firstVisit) {
   if (static_cast<std::int64_t>(result.epochs.size()) != protocol.epochs)
@@ -274,8 +295,10 @@ ScaleResult runScale(const StudyContext& ctx, const ScalePlan& plan, const Gener
   }
   result.bands = scaleBands(result.runs);
 
-  // The claims: per side, the two agents' runs pooled over the side's triples and seeds (the
-  // same (triple, seed) list for both), each claim-side its own hypothesis, Holm over them all.
+  // The claims: per side, each claim-side its own hypothesis, Holm over them all. The unit is the
+  // maze (issue 21 item 9): a maze's seeds share its layout, which decides much of the outcome,
+  // so they are not independent replicates of the side; both agents ran on every triple, so the
+  // mazes pair them.
   claims::ClaimsFile file;
   file.path = plan.file;
   file.sha256 = plan.sha256;
@@ -294,7 +317,9 @@ ScaleResult runScale(const StudyContext& ctx, const ScalePlan& plan, const Gener
       c.section = "issue 15 item 3";
       c.quote = sc.reason;
       c.statement = sc.statement + ", " + std::to_string(side) + " x " + std::to_string(side);
-      c.testReason = "runs pooled over the side's generated triples and seeds";
+      c.testReason = "per generated maze, the mean over its seeds of the epochs after the change, each censored at " +
+                     std::to_string(protocol.epochs - protocol.changeEpoch + 2) +
+                     " (the restricted mean up to it); paired t over the mazes, both agents having run on each";
       c.where = sc.where;
       c.scenario = sc.scenario;
       c.family = "scale";
@@ -306,29 +331,36 @@ ScaleResult runScale(const StudyContext& ctx, const ScalePlan& plan, const Gener
       c.agents = sc.agents;
       c.direction = sc.direction;
       c.test = sc.test;
+      c.estimand = claims::Estimand::mean;  // over mazes, of each maze's restricted mean
+      c.pairing = claims::Pairing::paired;
+      c.unit = claims::Unit::maze;
+      c.unitValueText = "mean over its seeds of the epochs after the change until " +
+                        std::string(sc.measure == ScaleMeasure::readaptEpochs
+                                        ? std::to_string(plan.measures.runLength) + " epochs in a row within " +
+                                              formatDouble(plan.measures.tolerance) + " x the new shortest path"
+                                        : "the first step onto the opened cell") +
+                        " (never: " + std::to_string(protocol.epochs - protocol.changeEpoch + 2) + ")";
       c.tolerance = plan.measures.tolerance;
       c.runLength = sc.measure == ScaleMeasure::readaptEpochs ? plan.measures.runLength : 1;
-      // The runs' times count from the change (1 = its first epoch), a run that never gets there
-      // E - c + 2: the horizon of the restricted mean (issue 21).
-      c.horizon = static_cast<double>(protocol.epochs - protocol.changeEpoch + 2);
       std::vector<claims::GroupSummary> groups;
       for (const auto& agent : sc.agents) {
         claims::GroupSummary g;
         g.agent = agent;
         g.file = out + "/" + std::to_string(side) + "/*/runs.csv";
-        std::uint64_t i = 0;
-        for (const ScaleRun* r : runsOf(result.runs, side, sc.scenario, agent)) {
-          g.seeds.push_back(i++);
-          g.values.push_back(r->epochsAfterChange);
+        for (const MazeUnit& u : mazeUnits(result.runs, side, sc.scenario, agent)) {
+          g.seeds.push_back(u.triple);  // the unit's key, the same triples for both agents
+          g.values.push_back(u.restrictedMean);
         }
         if (g.values.size() < 2)
-          throw InputError(sc.where + ": claim " + c.id + " has " + std::to_string(g.values.size()) + " runs of " + agent +
-                           "; it needs at least 2");
+          throw InputError(sc.where + ": claim " + c.id + " has " + std::to_string(g.values.size()) + " mazes of " +
+                           agent + "; a paired comparison over mazes needs at least 2");
         g.mean = stats::mean(g.values);
         g.median = stats::median(g.values);
         g.iqm = stats::interquartileMean(g.values);
         groups.push_back(std::move(g));
       }
+      if (groups[0].seeds != groups[1].seeds)
+        throw InputError(sc.where + ": claim " + c.id + ": the two agents' runs are not on the same mazes");
       file.claims.push_back(c);
       results.push_back(claims::evaluateClaim(c, std::move(groups), family, options));
     }

@@ -1,8 +1,8 @@
 #pragma once
 // Issue 15 item 3: the figures plan's agents on generated N x N mazes (G4-G6), the protocol
 // scaled with the side (Y6), the adaptation measures per side and agent with bands, and the
-// pre-registered claims of reproduce/scale.toml evaluated on the runs pooled over each side's
-// triples and seeds.
+// pre-registered claims of reproduce/scale.toml evaluated with the generated maze as the unit
+// (each maze's runs summarised by their restricted mean, the agents paired by maze).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -48,6 +48,20 @@ struct ScaleBand {
   double mean = 0, low = 0, high = 0;
 };
 std::vector<ScaleBand> scaleBands(const std::vector<ScaleRun>& runs);
+
+// Issue 21 item 9: the scale claims' unit. One generated triple of a side, for one pair: the
+// mean over its seeds of the epochs after the change (each censored at the epochs after the
+// change + 1, so it is the restricted mean up to that horizon) and the share of its runs with
+// the event (adapted, or took the short cut).
+struct MazeUnit {
+  std::uint64_t triple = 0;
+  std::size_t runs = 0;
+  double restrictedMean = 0;
+  double eventShare = 0;
+};
+// The units of (side, scenario, agent), in triple order.
+std::vector<MazeUnit> mazeUnits(const std::vector<ScaleRun>& runs, int side, const std::string& scenario,
+                                const std::string& agent);
 
 struct ScaleResult {
   std::vector<ScaleRun> runs;

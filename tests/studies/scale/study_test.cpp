@@ -108,10 +108,10 @@ std::string planError(const std::string& text) {
 const std::string kHead =
     "generator_seed = 1\n[scaling]\nreference_side = 7\ncap = 5000\ncap_power = 2\nepochs = 200\nepochs_power = 1\n"
     "change_after = 80\n[measures]\ntolerance = 1.5\nrun_length = 3\nfinal_epochs_percent = 10\n";
-const std::string kSize = "[[size]]\nside = 15\nmazes = 2\nseeds = \"0-3\"\ntest_mazes = 1\ntest_seeds = \"0-1\"\n";
+const std::string kSize = "[[size]]\nside = 15\nmazes = 2\nseeds = \"0-3\"\ntest_mazes = 2\ntest_seeds = \"0-1\"\n";
 const std::string kClaim =
     "[[claim]]\nid = \"Z1\"\nscenario = \"S2\"\nagents = [\"rbe\", \"dae\"]\nmeasure = \"shortcut_epochs\"\n"
-    "direction = \"less\"\ntest = \"mann-whitney\"\nsides = [15]\nstatement = \"s\"\nreason = \"r\"\n";
+    "direction = \"less\"\ntest = \"paired_t\"\nsides = [15]\nstatement = \"s\"\nreason = \"r\"\n";
 
 TEST(ScalePlanFile, TheReproducePlanLoads) {
   const Plan figures = loadPlan(std::string(TWOFACETS_REPRODUCE_DIR) + "/figures.toml", test::specDir());
@@ -149,6 +149,10 @@ TEST(ScalePlanFile, BadPlansAreErrorsAtTheirPlace) {
       {"run_length = 3", "run_length = 3\nwindow = 2", "window"},
       {"mazes = 2", "mazes = 0", "mazes"},
       {"change_after = 80", "change_after = 200", "change_after"},
+      // Issue 21 item 9: the unit is the maze, the agents paired by it.
+      {"test = \"paired_t\"", "test = \"mann-whitney\"", "test must be paired_t"},
+      {"mazes = 2", "mazes = 1", "one maze under mazes; its unit is the maze"},
+      {"test_mazes = 2", "test_mazes = 1", "one maze under test_mazes"},
   };
   for (const auto& c : cases) {
     std::string text = kHead + kSize + kClaim;
@@ -159,6 +163,42 @@ TEST(ScalePlanFile, BadPlansAreErrorsAtTheirPlace) {
     EXPECT_TRUE(test::oneLine(e)) << e;
   }
   EXPECT_NE(planError(kHead + kSize + kSize + kClaim).find("listed twice"), std::string::npos);
+}
+
+ScaleRun runOf(std::uint64_t triple, const std::string& agent, double epochs, bool found) {
+  ScaleRun r;
+  r.side = 15;
+  r.triple = triple;
+  r.scenario = "S2";
+  r.agent = agent;
+  r.epochsAfterChange = epochs;
+  r.found = found;
+  return r;
+}
+
+// Each maze's runs become one unit: the mean of their (censored) epochs and the share with the
+// event, in triple order, other sides, scenarios and agents left out.
+TEST(ScaleMazeUnits, OneUnitPerTripleFromItsRuns) {
+  const std::vector<ScaleRun> runs{runOf(1, "rbe", 10, true),  runOf(0, "rbe", 4, true),   runOf(1, "rbe", 259, false),
+                                   runOf(0, "rbe", 6, true),   runOf(0, "dae", 259, false), runOf(1, "rbe", 20, true),
+                                   runOf(0, "rbe", 8, true)};
+  std::vector<ScaleRun> other = runs;
+  other[0].side = 31;
+  other[1].scenario = "S1";
+  const auto u = mazeUnits(runs, 15, "S2", "rbe");
+  ASSERT_EQ(u.size(), 2u);
+  EXPECT_EQ(u[0].triple, 0u);
+  EXPECT_EQ(u[0].runs, 3u);
+  EXPECT_DOUBLE_EQ(u[0].restrictedMean, 6.0);
+  EXPECT_DOUBLE_EQ(u[0].eventShare, 1.0);
+  EXPECT_EQ(u[1].triple, 1u);
+  EXPECT_DOUBLE_EQ(u[1].restrictedMean, (10.0 + 259.0 + 20.0) / 3.0);
+  EXPECT_DOUBLE_EQ(u[1].eventShare, 2.0 / 3.0);
+  const auto o = mazeUnits(other, 15, "S2", "rbe");
+  ASSERT_EQ(o.size(), 2u);
+  EXPECT_EQ(o[0].runs, 2u);  // the S1 run left out
+  EXPECT_EQ(o[1].runs, 2u);  // the side-31 run left out
+  EXPECT_TRUE(mazeUnits(runs, 15, "S2", "q_tmin1.5").empty());
 }
 
 }  // namespace

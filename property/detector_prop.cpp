@@ -152,6 +152,11 @@ TEST(PrintedDetector, ItsRateFallsWithTheStreamsScaleWhileTheCalibratedTestsDoes
     EXPECT_TRUE(clopperPearson(c.rejections, static_cast<std::uint64_t>(kTrials), kStrict).contains(0.05))
         << "calibrated at sd " << sd << ": rate " << c.rate;
   }
+  // The calibrated statistic is scale-free: on the same draws it rejects the same streams.
+  CalibrationParams small = cell(DetectorTest::Calibrated, 0.05, 3, kSeed + 4000), large = small;
+  small.sd = 0.1;
+  large.sd = 10;
+  EXPECT_EQ(calibrate(small).rejections, calibrate(large).rejections);
 }
 
 // A fixed scale replaces the drawn sd and nothing else: the same stream's draws, so the

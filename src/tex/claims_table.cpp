@@ -20,6 +20,21 @@ std::string verdictWords(const std::string& verdict) {
                    "': expected reproduced, below_margin, contradicted, inconclusive, not_estimable or not_reproduced");
 }
 
+std::string verdictCountDefs(const std::string& group, const std::vector<std::string>& verdicts) {
+  std::map<std::string, int> counts{{"reproduced", 0},   {"below_margin", 0},  {"contradicted", 0},
+                                    {"inconclusive", 0}, {"not_estimable", 0}};
+  for (const auto& v : verdicts) {
+    const auto it = counts.find(v);
+    if (it == counts.end()) throw InputError("verdict '" + v + "': expected one of the five verdicts");
+    ++it->second;
+  }
+  std::string out;
+  for (const auto& [verdict, n] : counts) out += define(group, verdict, std::to_string(n));
+  out += define(group, "not_reproduced", std::to_string(counts["below_margin"] + counts["contradicted"]));
+  out += define(group, "claims", std::to_string(verdicts.size()));
+  return out;
+}
+
 namespace {
 
 // The verdict with its colour (report.tex defines \tfverdict{word}{text}).

@@ -3,6 +3,7 @@
 // pre-registered claims (spec/claims.toml: the paper's sentence, section, figure, direction,
 // minimum effect) and, if given, the A-vs-A calibration of each claim's test (aa.csv).
 #include <string>
+#include <vector>
 
 #include "claims/claim.hpp"
 #include "io/csv_table.hpp"
@@ -31,5 +32,11 @@ std::string textbookTableTex(const claims::ClaimsFile& textbook, const CsvTable&
 
 // "reproduced" -> "reproduced", "not_reproduced" -> "not reproduced": the words the PDF shows.
 std::string verdictWords(const std::string& verdict);
+
+// \tfdef{<group>}{<v>}{count} for each of the five verdicts (reproduced, below_margin,
+// contradicted, inconclusive, not_estimable), {<group>}{not_reproduced} (below_margin plus
+// contradicted) and {<group>}{claims}: the counts every study's text uses (issue 21 item 2). An
+// unknown verdict is an InputError.
+std::string verdictCountDefs(const std::string& group, const std::vector<std::string>& verdicts);
 
 }  // namespace twofacets::tex

@@ -2,7 +2,6 @@
 
 #include <limits>
 
-#include "claims/verdict.hpp"
 #include "core/error.hpp"
 #include "io/csv_table.hpp"
 #include "io/gnuplot.hpp"
@@ -18,13 +17,10 @@ Files scaleTex(const ScalePlan& plan, const Plan& figures, const std::map<std::s
   const auto summary = twofacets::readCsvTable(study + "/summary.csv");
 
   std::string defs, table;
-  int reproduced = 0, notReproduced = 0, inconclusive = 0;
+  std::vector<std::string> all;
   for (std::size_t r = 0; r < verdicts.rows.size(); ++r) {
     const std::string id = verdicts.text(r, "claim"), verdict = verdicts.text(r, "verdict");
-    const std::string three = claims::threeWayClass(verdict);
-    reproduced += three == "reproduced";
-    notReproduced += three == "not_reproduced";
-    inconclusive += three != "reproduced" && three != "not_reproduced";
+    all.push_back(verdict);
     // Blank cells (not computed: a claim that is not estimable) print as "--".
     auto opt = [&](const char* column) {
       return verdicts.text(r, column).empty() ? std::numeric_limits<double>::quiet_NaN() : verdicts.number(r, column);
@@ -41,10 +37,7 @@ Files scaleTex(const ScalePlan& plan, const Plan& figures, const std::map<std::s
              " & " + tex::number(opt("power"), 2) + " & " + tex::number(opt("mde")) +
              " & " + verdicts.text(r, "n_seeds") + " \\\\\n";
   }
-  defs += tex::define("scale", "claims", std::to_string(verdicts.rows.size()));
-  defs += tex::define("scale", "reproduced", std::to_string(reproduced));
-  defs += tex::define("scale", "not-reproduced", std::to_string(notReproduced));
-  defs += tex::define("scale", "inconclusive", std::to_string(inconclusive));
+  defs += tex::verdictCountDefs("scale", all);
   std::string sides;
   for (const auto& s : plan.sizes) {
     const auto p = study::scaledProtocol(plan.scaling, s.side);

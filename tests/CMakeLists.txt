@@ -37,7 +37,7 @@ twofacets_area_tests(report unit discussion)  # the Discussion's facets (tex/dis
 # The studies (src/studies): the point machinery, and each study's folder.
 twofacets_area_tests(studies unit point)
 twofacets_area_tests(studies/mechanism unit probe study)
-twofacets_area_tests(studies/stochastic unit study)  # Y5 (issue 15 item 1)
+twofacets_area_tests(studies/stochastic unit study tex)  # Y5 (issue 15 item 1)
 twofacets_area_tests(studies/cross unit study)
 twofacets_area_tests(studies/scale unit study)
 twofacets_area_tests(studies/game unit game_spec play study)

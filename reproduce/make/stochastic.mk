@@ -12,7 +12,7 @@ $(STOCH_DIR)/table.csv $(STOCH_DIR)/verdicts.csv $(STOCH_DIR)/alarms.csv $(STOCH
 	rm -rf $(STOCH_DIR)
 	$(BIN) stochastic run --plan $(STOCH_PLAN) --figures $(PLAN) --claims $(CLAIMS) --out $(STOCH_DIR) $(STUDY_FLAGS)
 
-$(GEN)/stochastic.tex $(GEN)/stochastic-verdicts.tex $(GEN)/stochastic-alarms.tex &: $(STOCH_DIR)/table.csv $(STOCH_DIR)/verdicts.csv $(STOCH_DIR)/alarms.csv $(BIN)
+$(GEN)/stochastic.tex $(GEN)/stochastic-verdicts.tex $(GEN)/stochastic-counts.tex $(GEN)/stochastic-alarms.tex &: $(STOCH_DIR)/table.csv $(STOCH_DIR)/verdicts.csv $(STOCH_DIR)/alarms.csv $(BIN)
 	$(BIN) stochastic tex --study $(STOCH_DIR) --out $(GEN)
 
 $(FIG)/plot-stochastic.tex: $(STOCH_DIR)/curves.csv report/stochastic.gp $(STYLE) report/legends.toml
@@ -23,4 +23,4 @@ $(FIG)/plot-stochastic.tex: $(STOCH_DIR)/curves.csv report/stochastic.gp $(STYLE
 stochastic: $(STOCH_DIR)/table.csv
 STUDY_TARGETS   += stochastic
 STUDY_FIGURES   += $(FIG)/plot-stochastic.tex
-STUDY_GENERATED += $(GEN)/stochastic.tex $(GEN)/stochastic-verdicts.tex $(GEN)/stochastic-alarms.tex
+STUDY_GENERATED += $(GEN)/stochastic.tex $(GEN)/stochastic-verdicts.tex $(GEN)/stochastic-counts.tex $(GEN)/stochastic-alarms.tex

@@ -65,8 +65,8 @@ done
 
 # tex stochastic.
 if "$BIN" stochastic tex --study out --out gen >/dev/null 2>tex.err; then
-  for f in stochastic.tex stochastic-verdicts.tex stochastic-alarms.tex; do [ -s gen/$f ] || fail "no gen/$f"; done
-  grep -q 'tfdef{slip}{paragraph}' gen/stochastic.tex && ok "tex stochastic" || fail "no paragraph in stochastic.tex"
+  for f in stochastic.tex stochastic-verdicts.tex stochastic-counts.tex stochastic-alarms.tex; do [ -s gen/$f ] || fail "no gen/$f"; done
+  grep -q 'tfdef{slip}{lost}' gen/stochastic.tex && ! grep -q 'tfdef{slip}{paragraph}' gen/stochastic.tex && ok "tex stochastic: values, no sentence" || fail "stochastic.tex: no lost claims, or a generated paragraph"
 else fail "tex stochastic: $(cat tex.err)"; fi
 
 # Bad plans: exit 2, one line naming file:line:col, no output folder.

@@ -47,6 +47,7 @@ class Stochastic final : public Study {
     files["stochastic.tex"] = tex::header("Stochastic mazes", f.study) + t.defs;
     files["stochastic-verdicts.tex"] = tex::header("Rows: verdicts at each slip", f.study + "/verdicts.csv") + t.verdicts;
     files["stochastic-alarms.tex"] = tex::header("Rows: false alarms", f.study + "/alarms.csv") + t.alarms;
+    files["stochastic-counts.tex"] = tex::header("Rows: the five verdicts' counts at each slip", f.study + "/verdicts.csv") + t.counts;
     return files;
   }
 };

@@ -1,7 +1,7 @@
 #pragma once
-// The stochastic study (twofacets stochastic, issue 15 item 1) as report text: macros, a
-// generated paragraph, the verdicts at every slip and the false-alarm table, every number from
-// the study's tables.
+// The stochastic study (twofacets stochastic, issue 15 item 1) as report values and table rows:
+// macros, the verdicts at every slip with their counts, and the false-alarm table, every number
+// from the study's tables. The sentences are report/studies/stochastic.tex's (issue 22 item 5).
 #include <string>
 
 #include "io/csv_table.hpp"
@@ -10,7 +10,8 @@ namespace twofacets::tex {
 
 struct StochasticTex {
   std::string defs;      // \tfdef{slip}{...}
-  std::string verdicts;  // rows: claim & verdict at each slip
+  std::string verdicts;  // rows: claim & verdict letter (R, B, C, I, E) at each slip
+  std::string counts;    // rows: slip & reproduced & below margin & contradicted & inconclusive & not estimable
   std::string alarms;    // rows: slip & scenario & agent & alarm share & detections & steps & cost
 };
 

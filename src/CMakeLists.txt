@@ -33,7 +33,7 @@ add_library(twofacets_core
   studies/mechanism/plan.cpp studies/mechanism/premises.cpp studies/mechanism/probe.cpp studies/mechanism/study.cpp
   studies/mechanism/tex.cpp studies/mechanism/entry.cpp
   studies/textbook/plan.cpp studies/textbook/curves.cpp studies/textbook/tex.cpp studies/textbook/entry.cpp
-  studies/cross/study.cpp studies/cross/entry.cpp
+  studies/cross/study.cpp studies/cross/agent.cpp studies/cross/entry.cpp
   studies/stochastic/plan.cpp studies/stochastic/premises.cpp studies/stochastic/study.cpp studies/stochastic/tex.cpp
   studies/stochastic/entry.cpp
   studies/game/game_spec.cpp studies/game/premises.cpp studies/game/play.cpp studies/game/metrics.cpp

@@ -153,5 +153,8 @@ endforeach()
 target_link_libraries(external_run_test PRIVATE nlohmann_json::nlohmann_json)
 twofacets_script_test(bad_agents_test unit 300 agent/bad_agents_test.sh $<TARGET_FILE:twofacets> ${spec}
                       ${data}/agents ${Python3_EXECUTABLE})
+# cross run --agent-cmd (issue 24 item 3): the substituted claims with boltzmann_q.py on a small folder.
+twofacets_script_test(cross_agent_test unit 300 agent/cross_agent_test.sh $<TARGET_FILE:twofacets> ${spec}
+                      ${PROJECT_SOURCE_DIR}/examples/agents ${Python3_EXECUTABLE})
 twofacets_script_test(installed_package_test unit 600 agent/installed_package_test.sh $<TARGET_FILE:twofacets> ${spec}
                       ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE})

@@ -3,12 +3,22 @@
 #include <charconv>
 
 #include "agent/errors.hpp"
+#include "core/error.hpp"
+#include "io/number.hpp"
 
 namespace twofacets::agent {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+// The longest --agent-timeout: a day per answer.
+constexpr double kMaxAgentTimeout = 86400;
 }  // namespace
+
+Clock::duration agentTimeout(double seconds) {
+  if (!(seconds > 0) || seconds > kMaxAgentTimeout)
+    throw InputError("--agent-timeout " + formatDouble(seconds) + ": must be above 0 and at most 86400 seconds");
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
 
 std::string describeSeconds(Clock::duration d) {
   const double s = std::chrono::duration<double>(d).count();

@@ -20,6 +20,10 @@ struct SessionOptions {
   std::string commandFlag = "--agent-cmd";
 };
 
+// --agent-timeout's seconds as a session's timeout: above 0 and at most a day per answer, else
+// an InputError naming the flag (`run --agent-cmd` and `cross run --agent-cmd`).
+std::chrono::steady_clock::duration agentTimeout(double seconds);
+
 class ProcessPolicy final : public Policy {
  public:
   // Starts the process (stderr to `logPath`) and does the handshake.

@@ -31,15 +31,9 @@ struct RunOptions {
   double agentTimeout = 30;
 };
 
-// The longest --agent-timeout: a day per answer.
-constexpr double kMaxAgentTimeout = 86400;
-
 agent::ExternalAgentOptions externalOptions(const RunOptions& o) {
-  if (!(o.agentTimeout > 0) || o.agentTimeout > kMaxAgentTimeout)
-    throw InputError("--agent-timeout " + formatDouble(o.agentTimeout) + ": must be above 0 and at most 86400 seconds");
   agent::SessionOptions session;
-  session.timeout = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(o.agentTimeout));
+  session.timeout = agent::agentTimeout(o.agentTimeout);
   return {o.agentCmd, o.agentFile, o.agentName, session};
 }
 }  // namespace

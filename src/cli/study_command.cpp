@@ -17,8 +17,11 @@ struct StudyCommand {
   CLI::App *run = nullptr, *tex = nullptr, *plan = nullptr;
   study::RunFlags runFlags;
   study::TexFlags texFlags;
+  // The bound storage of the study's own flags (a map's elements do not move as it grows).
   std::map<std::string, std::string> options;
-  std::vector<std::pair<std::string, CLI::Option*>> optionFlags;
+  std::map<std::string, std::vector<std::string>> lists;
+  std::map<std::string, bool> switches;
+  std::vector<std::pair<study::StudyOption, CLI::Option*>> optionFlags;
   CLI::Option* power = nullptr;
 };
 
@@ -74,7 +77,14 @@ Action addStudies(CLI::App& app, const std::vector<std::string>& argv) {
                         "Compute only the points i, i+N, i+2N, ... in the study's order and stop where the rest need "
                         "their results; the same command without --shard then finishes the study (0 <= i < N)");
     addSpecFlag(c.run, f.spec);
-    for (const auto& o : s->options()) c.optionFlags.emplace_back(o.flag, c.run->add_option(o.flag, c.options[o.flag], o.help));
+    for (const auto& o : s->options()) {
+      CLI::Option* added = o.kind == study::StudyOption::kList     ? c.run->add_option(o.flag, c.lists[o.flag], o.help)
+                           : o.kind == study::StudyOption::kSwitch ? c.run->add_flag(o.flag, c.switches[o.flag], o.help)
+                                                                   : c.run->add_option(o.flag, c.options[o.flag], o.help);
+      c.optionFlags.emplace_back(o, added);
+    }
+    for (const auto& [o, added] : c.optionFlags)
+      if (!o.needs.empty()) added->needs(c.run->get_option(o.needs));
     c.tex = cmd->add_subcommand("tex", "Write the report's generated files for the study from the folder `run` wrote");
     addTexFlags(c.tex, c.texFlags, uses, name, false);
     if (uses & study::kUsesPlanStep) {
@@ -91,8 +101,11 @@ Action addStudies(CLI::App& app, const std::vector<std::string>& argv) {
           requireAtLeastOne(f.powerReplicates, "--power-replicates");
           f.powerGiven = c.power->count() > 0;
         }
-        for (const auto& [flag, option] : c.optionFlags)
-          if (option->count() > 0) f.options[flag] = c.options.at(flag);
+        for (const auto& [o, option] : c.optionFlags) {
+          if (option->count() == 0) continue;
+          if (o.kind == study::StudyOption::kList) f.lists[o.flag] = c.lists.at(o.flag);
+          else f.options[o.flag] = o.kind == study::StudyOption::kSwitch ? std::string() : c.options.at(o.flag);
+        }
         f.argv = argv;
         c.study->run(f);
         return 0;

@@ -14,6 +14,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "io/staged_files.hpp"
@@ -34,7 +35,10 @@ struct RunFlags {
   std::size_t powerReplicates = 2000;
   bool powerGiven = false;  // --power-replicates was given (some plans hold their own)
   bool replace = false;     // --replace: the folder may hold another study or other inputs
-  std::map<std::string, std::string> options;  // the study's own flags that were given, by name ("--triples")
+  // The study's own flags that were given, by name ("--triples"): a value's text, a switch's
+  // "" (present when given), a repeatable flag's values in `lists`.
+  std::map<std::string, std::string> options;
+  std::map<std::string, std::vector<std::string>> lists;
   std::vector<std::string> argv;               // the command, for the manifests
 };
 
@@ -59,10 +63,15 @@ enum Uses : unsigned {
   kUsesReplace = 1u << 7,   // takes --replace: writes over the study its --out folder holds
 };
 
-// A flag of the study's own (a value), beside the shared ones.
+// A flag of the study's own, beside the shared ones.
 struct StudyOption {
+  enum Kind { kValue, kList, kSwitch };  // one value; repeatable, each with a value; no value
+  StudyOption(std::string flag_, std::string help_, Kind kind_ = kValue, std::string needs_ = {})
+      : flag(std::move(flag_)), help(std::move(help_)), kind(kind_), needs(std::move(needs_)) {}
   std::string flag;  // "--triples"
   std::string help;
+  Kind kind = kValue;
+  std::string needs;  // another of the study's own flags this one is refused without ("--agent-cmd"), or ""
 };
 
 class Study {

@@ -1,6 +1,7 @@
 // twofacets cross: the cross-comparison of issue 14 (reproduce/cross.toml): the paper's claims
 // on S1 and S2 with a textbook learner in the place of RBE, DAE or RB-DAE, on the pairs
-// `twofacets run` made (the `plan` step lists them for Makefile.paper).
+// `twofacets run` made (the `plan` step lists them for Makefile.paper); with --agent-cmd, an
+// external agent in their place (issue 24 item 3, studies/cross/agent.hpp).
 #include "claims/claims_file.hpp"
 #include "claims/evaluate.hpp"
 #include "claims/report.hpp"
@@ -8,6 +9,7 @@
 #include "core/error.hpp"
 #include "io/csv_table.hpp"
 #include "io/staged_files.hpp"
+#include "studies/cross/agent.hpp"
 #include "studies/cross/study.hpp"
 #include "studies/entry.hpp"
 
@@ -22,6 +24,7 @@ class Cross final : public Study {
            "pairs of --results";
   }
   unsigned uses() const override { return kUsesClaims | kUsesResults | kUsesPower | kUsesPlanStep; }
+  std::vector<StudyOption> options() const override { return crossAgentOptions(); }
 
   Files plan(const TexFlags& f) const override {
     const CrossPlan plan = loadCrossPlan(f.plan, specOf(f.spec));
@@ -35,6 +38,7 @@ class Cross final : public Study {
     if (f.results.empty()) throw InputError("--results: the cross-comparison reads the runs of its pairs from it");
     const std::string spec = specOf(f.spec);
     const CrossPlan plan = loadCrossPlan(f.plan, spec);
+    if (crossWithAgent(f)) return runCrossWithAgent(f, plan, spec);
     const claims::ClaimsFile swapped = claims::asExploratory(crossClaims(claims::readClaimsFile(claimsFileOf(f)), plan), "cross");
     claims::EvaluateOptions options;
     options.rootSeed = claims::readRootSeed(spec);
@@ -48,8 +52,12 @@ class Cross final : public Study {
   Files tex(const TexFlags& f) const override {
     if (f.results.empty()) throw InputError("--results: the table reads the paper agents' verdicts from its claims.csv");
     const CrossPlan plan = loadCrossPlan(f.plan, specOf(f.spec));
-    return {{"cross-table.tex",
-             crossTableTex(plan, readCsvTable(f.results + "/claims.csv"), readCsvTable(f.study + "/cross.csv"))}};
+    const auto paper = readCsvTable(f.results + "/claims.csv");
+    const auto cross = readCsvTable(f.study + "/cross.csv");
+    // A folder of `run --agent-cmd`: the report card's table (reproduce/make/card.mk).
+    if (const std::string agent = externalAgentOf(plan, cross); !agent.empty())
+      return {{"cross-agent-table.tex", agentCrossTableTex(agent, paper, cross)}};
+    return {{"cross-table.tex", crossTableTex(plan, paper, cross)}};
   }
 };
 

@@ -156,5 +156,7 @@ twofacets_script_test(bad_agents_test unit 300 agent/bad_agents_test.sh $<TARGET
 # cross run --agent-cmd (issue 24 item 3): the substituted claims with boltzmann_q.py on a small folder.
 twofacets_script_test(cross_agent_test unit 300 agent/cross_agent_test.sh $<TARGET_FILE:twofacets> ${spec}
                       ${PROJECT_SOURCE_DIR}/examples/agents ${Python3_EXECUTABLE})
+# The report card of an external agent (issue 24 item 4): `make card` with boltzmann_q.py at 3 seeds.
+twofacets_script_test(card_test report 900 report/card_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE})
 twofacets_script_test(installed_package_test unit 600 agent/installed_package_test.sh $<TARGET_FILE:twofacets> ${spec}
                       ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE})

@@ -108,6 +108,9 @@ twofacets_script_test(reproduce_stochastic_test reproduce 300 reproduce/stochast
 # 5 seeds, the curves recomputed from steps.csv, refusals.
 twofacets_script_test(reproduce_textbook_test reproduce 300 reproduce/textbook_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 twofacets_script_test(reproduce_integrity_test reproduce 300 reproduce/integrity_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
+# Identity, not just integrity (issue 22 item 3, O6a, O11a): the readers, tex, verify and the
+# studies refuse an intact file that is not the one they expect (exit 2, one line).
+twofacets_script_test(reproduce_identity_test reproduce 300 reproduce/identity_test.sh $<TARGET_FILE:twofacets> ${spec} ${repro} ${data})
 # The report: Makefile.paper at a small seed count into temporary folders with this build's
 # binary, the PDF checked with pdftotext. Needs the report profile of scripts/install-deps.sh.
 twofacets_script_test(report_pdf_test report 900 report/report_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

@@ -59,8 +59,9 @@ std::string epochsPath(const std::string& resultsDir, const std::string& scenari
   return resultsDir + "/" + scenario + "/" + agent + "/epochs.csv";
 }
 
-EpochTable readEpochTable(const std::string& path, const std::string& scenario, const std::string& agent) {
-  const CheckedEpochs checked = readCheckedEpochs(path, scenario, agent);
+EpochTable readEpochTable(const std::string& path, const std::string& scenario, const std::string& agent,
+                          const ExpectedRuns& expected) {
+  const CheckedEpochs checked = readCheckedEpochs(path, scenario, agent, expected);
   const std::string_view all = checked.body();
 
   std::size_t pos = 0, lineNo = 0;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "claims/claim.hpp"
+#include "run/results_check.hpp"
 
 namespace twofacets::claims {
 
@@ -32,8 +33,10 @@ std::string epochsPath(const std::string& resultsDir, const std::string& scenari
 // Reads and checks the file: its seal and the manifest.json beside it (run/results_check.hpp,
 // O6), header columns present, every row well formed, scenario and agent
 // columns equal to the expected names, no duplicate (seed, epoch), every seed with the same
-// complete run of epochs 1..E, and exactly the seeds and epochs the manifest records. Throws a one-line InputError ("path:line: ...").
-EpochTable readEpochTable(const std::string& path, const std::string& scenario, const std::string& agent);
+// complete run of epochs 1..E, and exactly the seeds and epochs the manifest records; unless
+// `expected` is empty, made with the run it resolves (O6a). Throws a one-line InputError ("path:line: ...").
+EpochTable readEpochTable(const std::string& path, const std::string& scenario, const std::string& agent,
+                          const ExpectedRuns& expected = {});
 
 // "0-999" or "0-4,7,9-12": a sorted seed list in ranges, for reports.
 std::string seedRanges(const std::vector<std::uint64_t>& seeds);

@@ -18,14 +18,14 @@ namespace twofacets::claims {
 const EpochTable& TableCache::get(const std::string& scenario, const std::string& agent) {
   const std::string path = epochsPath(dir_, scenario, agent);
   auto it = tables_.find(path);
-  if (it == tables_.end()) it = tables_.emplace(path, readEpochTable(path, scenario, agent)).first;
+  if (it == tables_.end()) it = tables_.emplace(path, readEpochTable(path, scenario, agent, expected_)).first;
   return it->second;
 }
 
 const StepTable& TableCache::getSteps(const std::string& scenario, const std::string& agent) {
   const std::string path = stepsPath(dir_, scenario, agent);
   auto it = stepTables_.find(path);
-  if (it == stepTables_.end()) it = stepTables_.emplace(path, readStepTable(path, scenario, agent)).first;
+  if (it == stepTables_.end()) it = stepTables_.emplace(path, readStepTable(path, scenario, agent, expected_)).first;
   return it->second;
 }
 
@@ -47,8 +47,8 @@ void TableCache::preload(const std::vector<Claim>& claims, int threads) {
   std::vector<StepTable> readSteps(wanted.size());
   forEachIndex(wanted.size(), threads, [&](std::size_t i) {
     const Wanted& w = wanted[i];
-    if (w.steps) readSteps[i] = readStepTable(stepsPath(dir_, w.scenario, w.agent), w.scenario, w.agent);
-    else read[i] = readEpochTable(epochsPath(dir_, w.scenario, w.agent), w.scenario, w.agent);
+    if (w.steps) readSteps[i] = readStepTable(stepsPath(dir_, w.scenario, w.agent), w.scenario, w.agent, expected_);
+    else read[i] = readEpochTable(epochsPath(dir_, w.scenario, w.agent), w.scenario, w.agent, expected_);
   });
   for (std::size_t i = 0; i < wanted.size(); ++i) {
     if (wanted[i].steps) {
@@ -263,7 +263,7 @@ const char* informativeText(const ClaimResult& r) {
 }
 
 Evaluation evaluateClaims(const ClaimsFile& file, const std::string& resultsDir, const EvaluateOptions& options) {
-  TableCache cache(resultsDir);
+  TableCache cache(resultsDir, options.expected);
   return evaluateClaims(file, cache, options);
 }
 

@@ -24,7 +24,9 @@ namespace twofacets::claims {
 // (onTimeSteps) reads <scenario>/<agent>/steps.csv, any other <scenario>/<agent>/epochs.csv.
 class TableCache {
  public:
-  explicit TableCache(std::string resultsDir) : dir_(std::move(resultsDir)) {}
+  // `expected`: the identity every file read must have (O6a); empty: integrity only.
+  explicit TableCache(std::string resultsDir, ExpectedRuns expected = {})
+      : dir_(std::move(resultsDir)), expected_(std::move(expected)) {}
   const EpochTable& get(const std::string& scenario, const std::string& agent);
   const StepTable& getSteps(const std::string& scenario, const std::string& agent);
   // Reads every claim's files not read yet, `threads` at a time (errors: the first claim's).
@@ -35,6 +37,7 @@ class TableCache {
   const std::string& dir() const { return dir_; }
  private:
   std::string dir_;
+  ExpectedRuns expected_;
   std::map<std::string, EpochTable> tables_;
   std::map<std::string, StepTable> stepTables_;
 };
@@ -120,6 +123,7 @@ struct EvaluateOptions {
   // issue 21), for the report's table of changed verdicts.
   bool previousRule = true;
   bool aggregates = false;  // also the aggregate views (probability of improvement, IQM)
+  ExpectedRuns expected;    // O6a: the runs a results folder must hold (its files are refused otherwise)
 };
 
 struct Evaluation {

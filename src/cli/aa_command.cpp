@@ -34,7 +34,7 @@ Action addAa(CLI::App& app) {
     const auto file = o->families.empty() ? claims::paperFamily(in.claims)
                                           : claims::onlyFamilies(in.claims, o->families, "--family");
     const std::uint64_t root = in.rootSeed;
-    claims::TableCache cache(o->results);
+    claims::TableCache cache(o->results, in.expected);
     cache.preload(file.claims, threads);
     std::vector<claims::AaRow> rows;
     std::vector<std::vector<double>> samples;

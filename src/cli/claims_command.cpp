@@ -34,6 +34,7 @@ Action addClaims(CLI::App& app) {
     claims::checkClaimScenarios(in.claims, in.spec);
     claims::EvaluateOptions options;
     options.rootSeed = in.rootSeed;
+    options.expected = in.expected;
     options.powerReplicates = o->powerReplicates;
     options.threads = in.threads;
     options.mde = !o->noMde;

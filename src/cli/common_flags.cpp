@@ -139,6 +139,17 @@ void addResultsFlags(CLI::App* cmd, ResultsFlags& f, const char* outHelp, bool w
   if (withClaims) addClaimsFlag(cmd, f.claims);
   cmd->add_option("--out", f.out, outHelp)->required();
   addSpecFlag(cmd, f.spec, kRootSeedSpecHelp);
+  addExpectedSetsFlag(cmd, f);
+}
+
+void addExpectedSetsFlag(CLI::App* cmd, ResultsFlags& f) {
+  auto* set = cmd->add_option("--set", f.sets,
+                              "The override key=value every pair read was run with (repeatable); a pair run otherwise "
+                              "is refused (spec/algorithms.md O6a)");
+  cmd->add_flag("--any-run", f.anyRun,
+                "Read results whatever parameters and root seed made them (hand-made or synthetic results, which no "
+                "preset of --spec made); only their integrity is checked")
+      ->excludes(set);
 }
 
 ResultsInputs resolveResultsFlags(const ResultsFlags& f, std::size_t count, const std::string& countFlag,
@@ -149,6 +160,7 @@ ResultsInputs resolveResultsFlags(const ResultsFlags& f, std::size_t count, cons
   in.spec = specDir(f.spec);
   if (withClaims) in.claims = claims::readClaimsFile(claimsPath(f.claims, in.spec));
   in.rootSeed = claims::readRootSeed(in.spec);
+  if (!f.anyRun) in.expected = {in.spec, f.sets};
   return in;
 }
 

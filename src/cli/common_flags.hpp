@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "claims/claim.hpp"
+#include "run/results_check.hpp"
 #include "run/sweep.hpp"
 
 namespace twofacets::cli {
@@ -94,17 +95,25 @@ void createParentFolder(const std::string& file, const std::string& flag);
 // The commands that read a results folder and write one output (claims, aa, curves).
 struct ResultsFlags {
   std::string results, claims, out, spec;
+  std::vector<std::string> sets;  // --set: the overrides the results were run with (O6a)
+  bool anyRun = false;            // --any-run: no identity expected (hand-made or synthetic results)
   int threads = 0;
 };
-// --results, --claims (withClaims), --out (required, outHelp), --spec (for the root seed), in
-// this order, the order their help lists them in.
+// --results, --claims (withClaims), --out (required, outHelp), --spec (for the root seed), --set,
+// in this order, the order their help lists them in.
 void addResultsFlags(CLI::App* cmd, ResultsFlags& f, const char* outHelp, bool withClaims);
+// --set of a command that reads results: the overrides every pair it reads was run with (O6a);
+// and --any-run, which states no identity (results that no preset made: the tests' fixtures).
+void addExpectedSetsFlag(CLI::App* cmd, ResultsFlags& f);
 
 struct ResultsInputs {
   int threads = 1;
   std::string spec;
   claims::ClaimsFile claims;  // withClaims only
   std::uint64_t rootSeed = 0;
+  // O6a: what every results file read must have been made with: the spec's presets under
+  // --set (none: as they are), under its root seed.
+  ExpectedRuns expected;
 };
 // Checks in this order (the first bad one is the error): --threads, the command's own count
 // (`count` of flag `countFlag`, >= 1), then reads the claims file (withClaims) and run.toml's

@@ -26,6 +26,7 @@ Action addCurves(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder: <scenario>/<agent>/curves.csv")->required();
   addNumberOption(cmd, "--replicates", o->replicates, "Bootstrap replicates")->capture_default_str();
   addSpecFlag(cmd, o->spec, kRootSeedSpecHelp);
+  addExpectedSetsFlag(cmd, *o);
   addThreadsFlag(cmd, o->threads, threadsOver("epochs"));
   return [o]() -> int {
     const ResultsInputs in = resolveResultsFlags(*o, o->replicates, "--replicates", false);
@@ -39,7 +40,7 @@ Action addCurves(CLI::App& app) {
     // Every pair's curves.csv, or (when one pair fails) none of them.
     StagedFiles staged(o->out);
     for (const auto& [scenario, agent] : found) {
-      const auto table = claims::readEpochTable(claims::epochsPath(o->results, scenario, agent), scenario, agent);
+      const auto table = claims::readEpochTable(claims::epochsPath(o->results, scenario, agent), scenario, agent, in.expected);
       // Stream: makeStream(root, "curves", "<scenario>/<agent>", 0).
       Rng rng = makeStream(root, "curves", scenario + "/" + agent, 0);
       const auto rows = claims::computeCurves(table, options, rng);

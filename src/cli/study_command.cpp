@@ -62,8 +62,9 @@ Action addStudies(CLI::App& app, const std::vector<std::string>& argv) {
     c.run->add_option("--out", f.out, "The study's folder")->required();
     if (uses & study::kUsesSeeds)
       c.run->add_option("--seeds", f.seeds, "Seed range A-B, inclusive, or 'test' (the plan's small set)");
-    if (uses & study::kUsesReplace)
-      c.run->add_flag("--replace", f.replace, "Replace the study the --out folder already holds (all files, or none)");
+    c.run->add_flag("--replace", f.replace,
+                    "Write over what the --out folder holds: another study, or points made with other inputs "
+                    "(spec/algorithms.md O11a)");
     addThreadsFlag(c.run, f.threads);
     if (uses & study::kUsesPower) {
       addPowerReplicatesFlag(c.run, f.powerReplicates);
@@ -94,6 +95,8 @@ Action addStudies(CLI::App& app, const std::vector<std::string>& argv) {
         for (const auto& [flag, option] : c.optionFlags)
           if (option->count() > 0) f.options[flag] = c.options.at(flag);
         f.argv = argv;
+        f.study = std::string(c.study->name());
+        study::requireStudyFolder(f.out, f.study, f.replace);
         c.study->run(f);
         return 0;
       }

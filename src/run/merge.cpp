@@ -136,6 +136,19 @@ PairManifest readPairManifest(const std::string& pairFolder, const PlanPair& pai
   }
 }
 
+PairManifest readSweptPair(const std::string& out, const PlanPair& pair) {
+  const std::string folder = pairDir(out, pair);
+  const PairManifest m = readPairManifest(folder, pair);
+  const auto record = readFileIfPresent(out + "/sweep.json");
+  if (!record) return m;
+  const auto swept = unsealJson(*record, out + "/sweep.json");
+  const std::string key = pair.scenario + "/" + pair.agent;
+  if (!swept.is_object() || !swept.contains("pairs") || !swept["pairs"].contains(key) || swept["pairs"][key] != m.paramsSha256)
+    throw InputError("merge " + key + ": " + folder + "/manifest.json: its parameters are not those " + out +
+                     "/sweep.json records for the pair (mixed folders?)");
+  return m;
+}
+
 std::string mergeChunks(const std::string& pairFolder, const PlanPair& pair, SeedRange seeds, int epochs,
                         const std::string& paramsSha256) {
   const std::string pairName = pair.scenario + "/" + pair.agent;
@@ -194,18 +207,11 @@ MergeSummary mergePlan(const Plan& plan, const std::string& out, SeedRange seeds
   if (fs::is_directory(out))
     alone = FolderLock::take(out, kSweepLock, FolderLock::Mode::exclusive,
                              out + ": a sweep is writing into this folder; merge after it has finished");
-  const auto record = readFileIfPresent(out + "/sweep.json");
-  const auto swept = record ? unsealJson(*record, out + "/sweep.json") : nlohmann::ordered_json();
   MergeSummary s;
   StagedFiles staged(out);
   for (const auto& pair : plan.pairs()) {
     const std::string folder = pairDir(out, pair);
-    const PairManifest m = readPairManifest(folder, pair);
-    const std::string key = pair.scenario + "/" + pair.agent;
-    if (swept.is_object() && (!swept.contains("pairs") || !swept["pairs"].contains(key) ||
-                              swept["pairs"][key] != m.paramsSha256))
-      throw InputError("merge " + key + ": " + folder + "/manifest.json: its parameters are not those " + out +
-                       "/sweep.json records for the pair (mixed folders?)");
+    const PairManifest m = readSweptPair(out, pair);
     std::string text;
     try {
       text = mergeChunks(folder, pair, seeds, m.epochs, m.paramsSha256);

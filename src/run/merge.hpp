@@ -25,6 +25,10 @@ struct PairManifest {
   std::string document;      // the manifest without its seal and outputs (compact JSON)
 };
 PairManifest readPairManifest(const std::string& pairFolder, const PlanPair& pair);
+// The same for the pair of the sweep folder `out`, checked against out/sweep.json when there is
+// one: made with the parameters the sweep recorded for the pair (not a pair folder of another
+// sweep). What merge and `verify` check (O6a).
+PairManifest readSweptPair(const std::string& out, const PlanPair& pair);
 
 // The text of the pair's epochs.csv: one header, then every seed of `seeds` in order, each
 // with epochs 1..epochs, sealed with `paramsSha256`. It is byte-identical to what `twofacets

@@ -8,15 +8,62 @@
 #include "io/json_seal.hpp"
 #include "io/seal.hpp"
 #include "io/staged_files.hpp"
+#include "run/identity.hpp"
+#include "run/manifest_document.hpp"
 
 namespace twofacets {
+namespace {
+
+std::string shown(const nlohmann::ordered_json& v) {
+  if (v.is_null()) return "(absent)";
+  return v.is_string() ? v.get<std::string>() : v.dump();
+}
+
+// O6a: the first difference between what the manifest records and the run the reader expects.
+void requireExpectedRun(const std::string& path, const nlohmann::ordered_json& m, const std::string& scenario,
+                        const std::string& agent, const ExpectedRuns& expected) {
+  const RunConfig want = resolveRun(expected.specDir, scenario, agent, expected.sets);
+  const std::string wantSha = runParamsSha256(want);
+  if (m.at("params_sha256").get<std::string>() == wantSha) return;
+  const auto doc = manifestDocument(want, SeedRange{0, 0}, 1, {});
+  std::string diff;
+  if (m.value("root_seed", nlohmann::ordered_json()) != doc.at("root_seed")) {
+    diff = "root seed " + shown(m.value("root_seed", nlohmann::ordered_json())) + ", expected " + shown(doc.at("root_seed"));
+  } else {
+    for (const char* section : {"agent_parameters", "scenario_parameters"}) {
+      const nlohmann::ordered_json got = m.value(section, nlohmann::ordered_json::object());
+      const nlohmann::ordered_json& exp = doc.at(section);
+      std::vector<std::string> keys;
+      for (const auto& [k, v] : exp.items()) keys.push_back(k);
+      for (const auto& [k, v] : got.items())
+        if (!exp.contains(k)) keys.push_back(k);
+      for (const auto& k : keys) {
+        const nlohmann::ordered_json g = got.value(k, nlohmann::ordered_json()), e = exp.value(k, nlohmann::ordered_json());
+        if (g != e) {
+          diff = k + "=" + shown(g) + ", expected " + shown(e);
+          break;
+        }
+      }
+      if (!diff.empty()) break;
+    }
+  }
+  // The same values from other files: a maze's content, or an external agent's program.
+  if (diff.empty()) diff = "other inputs (params_sha256 " + m.at("params_sha256").get<std::string>() + ", expected " + wantSha + ")";
+  std::string sets;
+  for (const auto& s : expected.sets) sets += " --set " + s;
+  throw InputError(path + ": made with " + diff + " (expected the " + scenario + "/" + agent + " of " +
+                   expected.specDir + sets + ", spec/algorithms.md O6a)");
+}
+
+}  // namespace
 
 std::string manifestPathOf(const std::string& epochsPath) {
   return (std::filesystem::path(epochsPath).parent_path() / "manifest.json").string();
 }
 
 RecordedResults checkRecordedResults(const std::string& path, const Seal& seal, const ResultsKind& kind,
-                                     const std::string& scenario, const std::string& agent) {
+                                     const std::string& scenario, const std::string& agent,
+                                     const ExpectedRuns& expected) {
   const std::string mpath = manifestPathOf(path);
   // A run commits into the pair's folder, a merge into the results folder above it (O8).
   const std::filesystem::path pair = std::filesystem::path(path).parent_path();
@@ -41,6 +88,7 @@ RecordedResults checkRecordedResults(const std::string& path, const Seal& seal, 
       fail("does not match " + path + " (the " + kind.file + " it records has another seal: replaced or mixed)");
     if (m.at("params_sha256").get<std::string>() != seal.inputs)
       fail("its parameters are not those " + path + " was made with");
+    if (!expected.empty()) requireExpectedRun(path, m, scenario, agent, expected);
     out.paramsSha256 = seal.inputs;
     out.seeds = {r.at("seeds").at("first").get<std::uint64_t>(), r.at("seeds").at("last").get<std::uint64_t>()};
     out.count = r.at(kind.countKey).get<std::int64_t>();
@@ -52,7 +100,8 @@ RecordedResults checkRecordedResults(const std::string& path, const Seal& seal, 
   return out;
 }
 
-CheckedEpochs readCheckedEpochs(const std::string& epochsPath, const std::string& scenario, const std::string& agent) {
+CheckedEpochs readCheckedEpochs(const std::string& epochsPath, const std::string& scenario, const std::string& agent,
+                                const ExpectedRuns& expected) {
   CheckedEpochs c;
   auto text = readFileIfPresent(epochsPath);
   if (!text) throw InputError(epochsPath + ": cannot open file (results of scenario " + scenario + ", agent " + agent + ")");
@@ -60,7 +109,7 @@ CheckedEpochs readCheckedEpochs(const std::string& epochsPath, const std::string
   const Unsealed u = unsealCsv(c.text, epochsPath);
   c.bodySize = u.body.size();
 
-  const RecordedResults r = checkRecordedResults(epochsPath, u.seal, kEpochsKind, scenario, agent);
+  const RecordedResults r = checkRecordedResults(epochsPath, u.seal, kEpochsKind, scenario, agent, expected);
   if (r.count > std::numeric_limits<int>::max())
     throw InputError(manifestPathOf(epochsPath) + ": the seeds or epochs it records are out of range");
   c.seeds = r.seeds;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "io/seal.hpp"
 #include "run/sweep.hpp"
@@ -34,18 +35,32 @@ inline constexpr ResultsKind kEpochsKind{"epochs.csv", "epochs", "`run` or `merg
                                          "a sweep folder that was not merged since its last sweep?"};
 inline constexpr ResultsKind kStepsKind{"steps.csv", "steps", "`run`", "a run's", "not a run under a time-step budget?"};
 
+// O6a (spec/algorithms.md): the identity a reader expects of the results it reads, computed from
+// its own spec: every (scenario, agent) resolved from `specDir` under `sets` (the reader's
+// --set, none by default), so its root seed and every resolved parameter (run/identity.hpp).
+// An empty specDir states no identity (integrity only: the unit tests' fixtures, and readers of
+// a single folder that report what it holds rather than evaluate it).
+struct ExpectedRuns {
+  std::string specDir;
+  std::vector<std::string> sets;
+  bool empty() const { return specDir.empty(); }
+};
+
 // What the manifest beside a results file records of it, once checked: the manifest sealed, of
 // `scenario`/`agent`, recording exactly `seal` and made with its parameters, its seeds and count
-// in range. Otherwise a one-line InputError naming the manifest.
+// in range, and (unless `expected` is empty) made with the parameters `expected` resolves, O6a.
+// Otherwise a one-line InputError naming the manifest (or the results file, for O6a).
 struct RecordedResults {
   SeedRange seeds;
   std::int64_t count = 0;    // epochs or time steps a seed
   std::string paramsSha256;  // the run's parameters (run/identity.hpp)
 };
 RecordedResults checkRecordedResults(const std::string& path, const Seal& seal, const ResultsKind& kind,
-                                     const std::string& scenario, const std::string& agent);
+                                     const std::string& scenario, const std::string& agent,
+                                     const ExpectedRuns& expected = {});
 
-CheckedEpochs readCheckedEpochs(const std::string& epochsPath, const std::string& scenario, const std::string& agent);
+CheckedEpochs readCheckedEpochs(const std::string& epochsPath, const std::string& scenario, const std::string& agent,
+                                const ExpectedRuns& expected = {});
 
 // The manifest.json of the folder holding `epochsPath`.
 std::string manifestPathOf(const std::string& epochsPath);

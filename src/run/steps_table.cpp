@@ -25,11 +25,12 @@ std::string stepsPath(const std::string& resultsDir, const std::string& scenario
   return resultsDir + "/" + scenario + "/" + agent + "/steps.csv";
 }
 
-StepTable readStepTable(const std::string& path, const std::string& scenario, const std::string& agent) {
+StepTable readStepTable(const std::string& path, const std::string& scenario, const std::string& agent,
+                        const ExpectedRuns& expected) {
   auto text = readFileIfPresent(path);
   if (!text) throw InputError(path + ": cannot open file (results of scenario " + scenario + ", agent " + agent + ")");
   const Unsealed u = unsealCsv(*text, path);
-  const RecordedResults rec = checkRecordedResults(path, u.seal, kStepsKind, scenario, agent);
+  const RecordedResults rec = checkRecordedResults(path, u.seal, kStepsKind, scenario, agent, expected);
   const std::uint64_t seedCount = rec.seeds.last - rec.seeds.first + 1;
   if (seedCount == 0 || seedCount > std::numeric_limits<std::size_t>::max() / static_cast<std::uint64_t>(rec.count) ||
       seedCount * static_cast<std::uint64_t>(rec.count) > u.seal.lines)

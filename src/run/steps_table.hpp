@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "run/results_check.hpp"
+
 namespace twofacets {
 
 struct StepTable {
@@ -37,7 +39,9 @@ std::string stepsPath(const std::string& resultsDir, const std::string& scenario
 // in order, so that a relabelled or moved row is found even behind a valid seal), exactly the
 // manifest's seeds and budget, and cumulative_reward starting at 0 or 1, never decreasing and
 // rising by at most 1 a step (one goal at most per step). Throws a one-line InputError
-// ("path:line: ..." for a row, "path: ..." or "manifest path: ..." otherwise).
-StepTable readStepTable(const std::string& path, const std::string& scenario, const std::string& agent);
+// ("path:line: ..." for a row, "path: ..." or "manifest path: ..." otherwise). Unless `expected`
+// is empty, the run must be the one it resolves (O6a, run/results_check.hpp).
+StepTable readStepTable(const std::string& path, const std::string& scenario, const std::string& agent,
+                        const ExpectedRuns& expected = {});
 
 }  // namespace twofacets

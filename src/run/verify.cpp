@@ -11,6 +11,7 @@
 #include "io/staged_files.hpp"
 #include "run/steps_table.hpp"
 #include "run/chunks.hpp"
+#include "run/merge.hpp"
 #include "run/results_check.hpp"
 
 namespace twofacets {
@@ -50,6 +51,36 @@ void verifyFile(const fs::path& p, VerifySummary& s) {
   }
 }
 
+// What merge refuses of a sweep folder (it holds sweep.json): a pair folder whose parameters are
+// not the sweep's record of the pair, or whose chunks are not a whole, sealed run of them.
+void verifySweep(const fs::path& out) {
+  const std::string record = (out / "sweep.json").string();
+  const auto swept = unsealJson(readFileText(record), record);
+  if (!swept.contains("pairs") || !swept.at("pairs").is_object()) throw InputError(record + ": not a sweep record");
+  for (const auto& [key, params] : swept.at("pairs").items()) {
+    const auto slash = key.find('/');
+    if (slash == std::string::npos) throw InputError(record + ": a pair named '" + key + "', not scenario/agent");
+    const PlanPair pair{key.substr(0, slash), key.substr(slash + 1), record};
+    const std::string folder = pairDir(out.string(), pair);
+    if (!fs::exists(folder + "/manifest.json")) continue;  // a pair of another plan swept into the folder, not here
+    const PairManifest m = readSweptPair(out.string(), pair);
+    if (fs::is_directory(folder + "/chunks")) (void)mergeChunks(folder, pair, m.seeds, m.epochs, m.paramsSha256);
+  }
+}
+
+// The folders above `path` that a commit writing into them may have left half done: the deepest
+// commit writes two levels below its folder (curves: OUT/scenario/agent/curves.csv).
+std::vector<fs::path> enclosingFolders(const std::string& path) {
+  std::vector<fs::path> out;
+  fs::path p = fs::path(path).lexically_normal();
+  for (int up = 0; up < 3; ++up) {
+    if (p.empty() || p == "." || p == p.root_path()) break;
+    p = p.parent_path();
+    out.push_back(p.empty() ? fs::path(".") : p);
+  }
+  return out;
+}
+
 }  // namespace
 
 VerifySummary verifyPath(const std::string& path) {
@@ -57,6 +88,10 @@ VerifySummary verifyPath(const std::string& path) {
   std::error_code ec;
   const auto st = fs::status(path, ec);
   if (ec || !fs::exists(st)) throw InputError(path + ": no such file or folder");
+  for (const auto& f : enclosingFolders(path)) {
+    requireNoInterruptedCommit(f.string());
+    if (fs::is_regular_file(f / "sweep.json")) verifySweep(f);
+  }
   if (!fs::is_directory(st)) {
     verifyFile(path, s);
     return s;
@@ -78,6 +113,8 @@ VerifySummary verifyPath(const std::string& path) {
   // first, since it explains whatever its files show (O8).
   std::sort(folders.begin(), folders.end());
   for (const auto& f : folders) requireNoInterruptedCommit(f.string());
+  for (const auto& f : folders)
+    if (fs::is_regular_file(f / "sweep.json")) verifySweep(f);
   std::sort(files.begin(), files.end());
   for (const auto& f : files) verifyFile(f, s);
   return s;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "claims/claim.hpp"
+#include "io/csv_table.hpp"
 #include "io/folder_lock.hpp"
 #include "studies/point.hpp"
 
@@ -33,9 +34,16 @@ FolderLock lockStudyFolder(const StudyContext& ctx, const std::string& out);
 
 // The study's tables and its manifest in OUT, all new or all as they were (core/staged_files.hpp):
 // each table sealed (core/seal.hpp) with studyInputs(manifest), whose "outputs" records their
-// seals; the manifest sealed too.
+// seals; the manifest sealed too. `written`: sealed files the study wrote into OUT before (the
+// scale study's claims.csv), recorded in "outputs" by their seals as well.
 void writeStudyTables(const std::string& out, nlohmann::ordered_json manifest,
-                      const std::vector<std::pair<std::string, std::string>>& tables);
+                      const std::vector<std::pair<std::string, std::string>>& tables,
+                      const std::vector<std::string>& written = {});
+// O11a: a file of the study folder STUDY as `tex` reads it: its seal intact and the one
+// STUDY/manifest.json records under "outputs" (a table copied from another run of the study, or
+// left from an earlier one, is refused: "STUDY/NAME: not the NAME STUDY/manifest.json records
+// (...)").
+CsvTable readStudyTable(const std::string& folder, const std::string& name);
 // The hash of what a study's tables were made from: its manifest without the command line, the
 // thread count and the code version (which do not change the tables).
 std::string studyInputs(const nlohmann::ordered_json& manifest);

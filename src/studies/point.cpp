@@ -115,6 +115,29 @@ bool reusable(const std::string& folder, const ordered_json& inputs) {
   }
 }
 
+// The first leaf where two inputs documents differ, as "key.key: got, expected want".
+std::string firstDifference(const ordered_json& got, const ordered_json& want, const std::string& at = "") {
+  if (got.is_object() && want.is_object()) {
+    for (const auto& [k, v] : want.items()) {
+      const std::string key = at.empty() ? k : at + "." + k;
+      if (!got.contains(k)) return key + ": absent, expected " + v.dump();
+      if (got.at(k) != v) return firstDifference(got.at(k), v, key);
+    }
+    for (const auto& [k, v] : got.items())
+      if (!want.contains(k)) return (at.empty() ? k : at + "." + k) + ": " + v.dump() + ", expected none";
+  }
+  return (at.empty() ? std::string("inputs") : at) + ": " + got.dump() + ", expected " + want.dump();
+}
+
+// O11a: a complete point made with other inputs is not this study's to change in place.
+void refuseOtherPoint(const StudyContext& ctx, const std::string& folder, const ordered_json& inputs) {
+  if (ctx.replace || !reusable(folder, ordered_json())) return;
+  const std::string path = folder + "/manifest.json";
+  const auto m = unsealJson(readText(path), path);
+  throw InputError(path + ": a point made with other inputs (" + firstDifference(m.at("inputs"), inputs) +
+                   "); --replace computes it again, or use another --out (spec/algorithms.md O11a)");
+}
+
 // Copies a complete point with the same inputs into `folder` (manifest last, renamed).
 void copyPoint(const std::string& from, const std::string& folder, const std::string& name) {
   auto m = unsealJson(readText(from + "/manifest.json"), from + "/manifest.json");
@@ -185,10 +208,15 @@ FolderLock lockStudyFolder(const std::string& out) {
 }
 
 void writeStudyTables(const std::string& out, ordered_json manifest,
-                      const std::vector<std::pair<std::string, std::string>>& tables) {
+                      const std::vector<std::pair<std::string, std::string>>& tables,
+                      const std::vector<std::string>& written) {
   const std::string inputs = studyInputs(manifest);
   StagedFiles staged(out);
   ordered_json outputs = ordered_json::object();
+  for (const auto& name : written) {
+    const std::string path = out + "/" + name;
+    outputs[name] = unsealCsv(readFileText(path), path).seal.sha256;
+  }
   for (const auto& [name, body] : tables) {
     std::string sealed = sealCsv(body, inputs);
     outputs[name] = unsealCsv(sealed, name).seal.sha256;
@@ -200,9 +228,29 @@ void writeStudyTables(const std::string& out, ordered_json manifest,
   staged.commit();
 }
 
+CsvTable readStudyTable(const std::string& folder, const std::string& name) {
+  const std::string path = folder + "/" + name, mpath = folder + "/manifest.json";
+  requireNoInterruptedCommit(folder);
+  const auto mtext = readFileIfPresent(mpath);
+  if (!mtext) throw InputError(mpath + ": missing: a study's tables are read with the manifest its run wrote beside them");
+  const ordered_json m = unsealJson(*mtext, mpath);
+  const std::string text = readFileText(path);
+  const Unsealed u = unsealCsv(text, path);
+  if (!m.contains("outputs") || !m.at("outputs").is_object() || !m.at("outputs").contains(name))
+    throw InputError(path + ": " + mpath + " records no " + name + " (not a table of this study's run)");
+  const auto& recorded = m.at("outputs").at(name);
+  if (!recorded.is_string() || recorded.get<std::string>() != u.seal.sha256)
+    throw InputError(path + ": not the " + name + " " + mpath + " records (its seal's sha256 is " + u.seal.sha256 +
+                     ", the manifest's " + (recorded.is_string() ? recorded.get<std::string>() : recorded.dump()) +
+                     ": a table of another run, spec/algorithms.md O11a)");
+  return csvTableOf(std::string(u.body), path);
+}
+
 std::string studyInputs(const ordered_json& manifest) {
   ordered_json m = manifest;
-  for (const char* key : {"tool", "version", "git_commit", "command", "threads", "outputs", "inputs_sha256"}) m.erase(key);
+  // "name" (O11a) says whose folder it is; the description in "study" already counts.
+  for (const char* key : {"tool", "version", "git_commit", "command", "threads", "outputs", "inputs_sha256", "name"})
+    m.erase(key);
   InputsHash h;
   h.add("format", "twofacets study v1").add("manifest", m.dump());
   return h.hex();
@@ -211,6 +259,7 @@ std::string studyInputs(const ordered_json& manifest) {
 ordered_json studyManifest(const StudyContext& ctx, const std::string& study, const std::string& planFile,
                            const std::string& planSha256, const claims::ClaimsFile& claims) {
   ordered_json m = manifestHead(ctx);
+  m["name"] = ctx.study;  // O11a: whose folder this is
   m["study"] = study;
   m["plan"] = {{"file", planFile}, {"sha256", planSha256}};
   m["figures"] = {{"file", ctx.plan.file}, {"sha256", sha256File(ctx.plan.file)}};
@@ -219,6 +268,26 @@ ordered_json studyManifest(const StudyContext& ctx, const std::string& study, co
   m["root_seed"] = ctx.rootSeed;
   m["power_replicates"] = ctx.powerReplicates;
   return m;
+}
+
+void requireStudyFolder(const std::string& out, const std::string& study, bool replace) {
+  const std::string path = out + "/manifest.json";
+  const auto text = readFileIfPresent(path);
+  if (replace || !text) return;
+  std::string held;
+  try {
+    const auto m = unsealJson(*text, path);
+    if (m.value("name", std::string()) == study) return;
+    if (m.contains("name")) held = "the " + m.at("name").get<std::string>() + " study";
+    else if (m.contains("study")) held = "a study (" + m.at("study").dump() + ")";
+    else if (m.contains("scenario") && m.contains("agent"))
+      held = "a run of " + m.at("scenario").get<std::string>() + "/" + m.at("agent").get<std::string>();
+    else held = "another command's output";
+  } catch (const nlohmann::json::exception&) {
+    held = "a manifest.json that is not a study's";
+  }
+  throw InputError(path + ": the folder holds " + held + ", not a " + study +
+                   " study; --replace writes over it, or use another --out (spec/algorithms.md O11a)");
 }
 
 VerdictCounts countVerdicts(const std::vector<ClaimRow>& rows) {
@@ -270,6 +339,7 @@ PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const 
     if (shard) ++shard->found;
     return {readClaimRows(csvPath), false};
   }
+  refuseOtherPoint(ctx, point.folder, inputs);
   std::optional<FolderLock> pointLock;
   if (shard && mine) {
     if (!shard->shardLock)

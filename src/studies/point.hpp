@@ -29,6 +29,8 @@ struct StudyContext {
   std::uint64_t rootSeed = 0;       // spec/run.toml, for the claims' bootstrap and power streams
   std::size_t powerReplicates = 2000;
   std::vector<std::string> argv;    // recorded in manifests, not compared (without --shard, O11)
+  std::string study;                // the study's name (its command), recorded in its manifest (O11a)
+  bool replace = false;             // --replace: a complete point of other inputs is computed again (O11a)
   std::shared_ptr<StudyShard> shard;  // null: the whole study (and its tables) in this process
 };
 

@@ -50,6 +50,8 @@ StudyContext contextOf(const RunFlags& f, unsigned uses) {
   ctx.rootSeed = claims::readRootSeed(ctx.specDir);
   ctx.powerReplicates = f.powerReplicates;
   ctx.argv = f.argv;
+  ctx.study = f.study;
+  ctx.replace = f.replace;
   if (!f.shard.empty()) {
     ctx.shard = std::make_shared<StudyShard>();
     ctx.shard->shard = parseShard(f.shard, "--shard");

@@ -26,6 +26,7 @@ struct RunFlags {
   std::string figures;   // --figures: the figures plan whose pairs the study runs
   std::string claims;    // --claims: the claims file (default spec/claims.toml of --spec)
   std::string results;   // --results: a folder of the main job's runs (the studies that read them)
+  std::string study;     // the study's name (the command), set by the command line
   std::string out;       // --out: the study's folder (required)
   std::string seeds;     // --seeds: "" the plan's, "test" its small set, or A-B
   std::string spec;      // --spec
@@ -33,7 +34,7 @@ struct RunFlags {
   int threads = 0;
   std::size_t powerReplicates = 2000;
   bool powerGiven = false;  // --power-replicates was given (some plans hold their own)
-  bool replace = false;     // --replace: the folder may hold another study or other inputs
+  bool replace = false;     // --replace: the folder may hold another study or points of other inputs (O11a)
   std::map<std::string, std::string> options;  // the study's own flags that were given, by name ("--triples")
   std::vector<std::string> argv;               // the command, for the manifests
 };
@@ -56,7 +57,6 @@ enum Uses : unsigned {
   kUsesPower = 1u << 4,
   kUsesSeeds = 1u << 5,
   kUsesPlanStep = 1u << 6,  // has a `plan` step: make variables for runs Makefile.paper makes itself
-  kUsesReplace = 1u << 7,   // takes --replace: writes over the study its --out folder holds
 };
 
 // A flag of the study's own (a value), beside the shared ones.
@@ -77,6 +77,11 @@ class Study {
   // The files of the `plan` step (kUsesPlanStep): make variables and figure scripts.
   virtual Files plan(const TexFlags& flags) const;
 };
+
+// O11a: refuses (InputError, one line) an OUT whose manifest.json is not one this study wrote
+// (another study's, a run's), unless `replace`. Its points are checked as they are met
+// (ensurePoint: a complete point of other inputs is refused the same way).
+void requireStudyFolder(const std::string& out, const std::string& study, bool replace);
 
 // Every study, in the report's order.
 const std::vector<const Study*>& studies();

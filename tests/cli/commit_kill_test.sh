@@ -13,7 +13,8 @@ PLAN=$(cd "$(dirname "$0")/../data/plans" && pwd)/tiny.toml  # 2 pairs, for merg
 cd "$tmp" || exit 1
 export LC_ALL=C
 
-SMALL=(--threads 1 --set epoch.count=10 --set maze.change_epoch=5)
+SETS=(--set epoch.count=10 --set maze.change_epoch=5)  # curves reads the runs as made with them (O6a)
+SMALL=(--threads 1 "${SETS[@]}")
 RUN=(run --scenario S1 --agent dae --seeds 0-1 "${SMALL[@]}")
 # one_line STATUS FILE WHAT: a refusal is one line.
 one_line() {
@@ -89,7 +90,7 @@ for n in $(seq 1 20); do
   kills=$((kills + 1))
   "$bin" verify k >/dev/null 2>&1
   verified=$?
-  "$bin" curves --results k --out kc --replicates 10 --threads 1 >/dev/null 2>&1
+  "$bin" curves "${SETS[@]}" --results k --out kc --replicates 10 --threads 1 >/dev/null 2>&1
   read=$?
   # (A folder with no epochs.csv yet holds no results for verify to pass or for curves to read.)
   [ -e k/S1/dae/epochs.csv ] && [ "$verified" -eq 0 ] && [ "$read" -ne 0 ] &&
@@ -102,7 +103,7 @@ for n in $(seq 1 20); do
     one_line "$status" rerun.err "run killed at rename $n, run again"
   fi
   "$bin" verify k >/dev/null 2>&1 || fail "run killed at rename $n, run again: verify refuses: $("$bin" verify k 2>&1)"
-  "$bin" curves --results k --out kc --replicates 10 --threads 1 >/dev/null 2>&1 ||
+  "$bin" curves "${SETS[@]}" --results k --out kc --replicates 10 --threads 1 >/dev/null 2>&1 ||
     fail "run killed at rename $n, run again: curves refuses the results"
   cmp -s k/S1/dae/epochs.csv ref/S1/dae/epochs.csv || fail "run killed at rename $n, run again: epochs.csv differs"
 done
@@ -125,19 +126,19 @@ done
 
 # curves over two pairs, killed at each rename of a write over older curves.
 "$bin" run --scenario S1 --agent rbe --seeds 0-1 "${SMALL[@]}" --out ref/S1/rbe 2>/dev/null || fail "run rbe failed"
-"$bin" curves --results ref --out c_old --replicates 10 --threads 1 2>/dev/null || fail "curves (old) failed"
-"$bin" curves --results ref --out c_new --replicates 20 --threads 1 2>/dev/null || fail "curves (new) failed"
+"$bin" curves "${SETS[@]}" --results ref --out c_old --replicates 10 --threads 1 2>/dev/null || fail "curves (old) failed"
+"$bin" curves "${SETS[@]}" --results ref --out c_new --replicates 20 --threads 1 2>/dev/null || fail "curves (new) failed"
 kills=0
 for n in $(seq 1 20); do
   rm -rf kc && cp -r c_old kc
-  killed "$n" curves --results ref --out kc --replicates 20 --threads 1
+  killed "$n" curves "${SETS[@]}" --results ref --out kc --replicates 20 --threads 1
   status=$?
   [ "$status" -eq 0 ] && break
   kills=$((kills + 1))
   if "$bin" verify kc >/dev/null 2>&1; then
     same_files kc c_old || same_files kc c_new || fail "curves killed at rename $n: verify passes old and new curves side by side"
   fi
-  "$bin" curves --results ref --out kc --replicates 20 --threads 1 >/dev/null 2>&1 || fail "curves killed at rename $n, run again failed"
+  "$bin" curves "${SETS[@]}" --results ref --out kc --replicates 20 --threads 1 >/dev/null 2>&1 || fail "curves killed at rename $n, run again failed"
   same_files kc c_new || fail "curves killed at rename $n, run again: not the new curves"
   "$bin" verify kc >/dev/null 2>&1 || fail "curves killed at rename $n, run again: verify refuses"
 done

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Command-line checks of `twofacets claims`, `aa` and `curves` on the synthetic results in
-# data/: outputs exist, have the documented columns, do not depend on --threads, and bad input
+# data/ (--any-run: no preset made them, spec/algorithms.md O6a): outputs exist, have the documented columns, do not depend on --threads, and bad input
 # exits 2 with one line. Usage: stats_cli_test.sh TWOFACETS_BINARY DATA_DIR SPEC_DIR SEAL_FIXTURES
 # (SEAL_FIXTURES: the test-only tool that seals data/results as the suite writes results).
 set -euo pipefail
@@ -14,9 +14,9 @@ mkdir -p "$data"
 cp "$plain"/*.toml "$data"/
 "$seal" "$plain/results" "$data/results"
 
-"$bin" claims --results "$data/results" --claims "$data/claims_verdicts.toml" --spec "$spec" \
+"$bin" claims --any-run --results "$data/results" --claims "$data/claims_verdicts.toml" --spec "$spec" \
   --out "$tmp/a/verdicts.csv" --threads 1 --power-replicates 100
-"$bin" claims --results "$data/results" --claims "$data/claims_verdicts.toml" --spec "$spec" \
+"$bin" claims --any-run --results "$data/results" --claims "$data/claims_verdicts.toml" --spec "$spec" \
   --out "$tmp/b/verdicts.csv" --threads 2 --power-replicates 100
 [[ -f $tmp/a/verdicts.json ]] || fail "no JSON sidecar"
 cmp -s "$tmp/a/verdicts.csv" "$tmp/b/verdicts.csv" || fail "claims CSV depends on --threads"
@@ -43,13 +43,13 @@ PY
 grep -q '"power_rule"' "$tmp/a/verdicts.json" || fail "JSON lacks the power rule"
 grep -q '"claims_sha256"' "$tmp/a/verdicts.json" || fail "JSON lacks the claims file hash"
 
-"$bin" aa --results "$data/results" --claims "$data/claims_example.toml" --spec "$spec" --out "$tmp/aa.csv" --repeats 200
+"$bin" aa --any-run --results "$data/results" --claims "$data/claims_example.toml" --spec "$spec" --out "$tmp/aa.csv" --repeats 200
 [[ $(head -1 "$tmp/aa.csv") == claim,agent,estimand,test,direction,boundary,n_per_half,repeats,alpha,rejections,not_estimable,rejection_rate,cp_low,cp_high,p_exact,flag ]] \
   || fail "aa header"
 [[ $(wc -l < "$tmp/aa.csv") -eq 6 ]] || fail "aa rows (header, 5 claims)"
 
-"$bin" curves --results "$data/results" --spec "$spec" --out "$tmp/c1" --replicates 200 --threads 1
-"$bin" curves --results "$data/results" --spec "$spec" --out "$tmp/c2" --replicates 200 --threads 2
+"$bin" curves --any-run --results "$data/results" --spec "$spec" --out "$tmp/c1" --replicates 200 --threads 1
+"$bin" curves --any-run --results "$data/results" --spec "$spec" --out "$tmp/c2" --replicates 200 --threads 2
 [[ -f $tmp/c1/S1/slow/curves.csv ]] || fail "no curves.csv"
 diff -r "$tmp/c1" "$tmp/c2" > /dev/null || fail "curves depend on --threads"
 [[ $(head -1 "$tmp/c1/S1/slow/curves.csv") == epoch,metric,stat,value,low,high ]] || fail "curves header"
@@ -67,19 +67,19 @@ expect_input_error() {  # expected-substring command...
   grep -qF -- "$want" "$tmp/err" || fail "message lacks '$want': $(cat "$tmp/err")"
 }
 expect_input_error "nobody/epochs.csv: cannot open file" \
-  "$bin" claims --results "$data/results" --claims "$data/claims_missing.toml" --spec "$spec" --out "$tmp/m.csv"
+  "$bin" claims --any-run --results "$data/results" --claims "$data/claims_missing.toml" --spec "$spec" --out "$tmp/m.csv"
 [[ ! -e $tmp/m.csv ]] || fail "a failed run left an output"
 expect_input_error "the seed sets of" \
-  "$bin" claims --results "$data/results" --claims "$data/claims_few_seeds.toml" --spec "$spec" --out "$tmp/f.csv"
-expect_input_error "no <scenario>/<agent>/epochs.csv found" "$bin" curves --results "$tmp/none" --spec "$spec" --out "$tmp/c3"
+  "$bin" claims --any-run --results "$data/results" --claims "$data/claims_few_seeds.toml" --spec "$spec" --out "$tmp/f.csv"
+expect_input_error "no <scenario>/<agent>/epochs.csv found" "$bin" curves --any-run --results "$tmp/none" --spec "$spec" --out "$tmp/c3"
 # An estimand that does not fit its metric (issue 21): the mean of a censored time, refused with
 # the claims file's line and column before anything is read or written.
 sed 's/^estimand = "rmst"$/estimand = "mean"/' "$data/claims_verdicts.toml" > "$tmp/censored-mean.toml"
 expect_input_error "censored-mean.toml:86:12: claim E: an adaptation epoch is a time censored" \
-  "$bin" claims --results "$data/results" --claims "$tmp/censored-mean.toml" --spec "$spec" --out "$tmp/cm.csv"
+  "$bin" claims --any-run --results "$data/results" --claims "$tmp/censored-mean.toml" --spec "$spec" --out "$tmp/cm.csv"
 [[ ! -e $tmp/cm.csv ]] || fail "a refused claims file left an output"
 expect_input_error "cannot open the claims file" \
-  "$bin" aa --results "$data/results" --claims "$tmp/none.toml" --spec "$spec" --out "$tmp/x.csv"
+  "$bin" aa --any-run --results "$data/results" --claims "$tmp/none.toml" --spec "$spec" --out "$tmp/x.csv"
 # A results folder that is not what it says (spec/algorithms.md O6) is refused by every reader,
 # naming the file, and no output is written. Each case was read without a word before the seals.
 damaged() {  # NAME: a copy of the sealed results to damage
@@ -87,12 +87,12 @@ damaged() {  # NAME: a copy of the sealed results to damage
 }
 refused_by_readers() {  # NAME PATTERN
   local name=$1 want=$2
-  expect_input_error "$want" "$bin" claims --results "$tmp/$name" --claims "$data/claims_verdicts.toml" --spec "$spec" \
+  expect_input_error "$want" "$bin" claims --any-run --results "$tmp/$name" --claims "$data/claims_verdicts.toml" --spec "$spec" \
     --out "$tmp/$name-claims.csv" --power-replicates 10
   [[ ! -e $tmp/$name-claims.csv ]] || fail "$name: claims wrote its output"
-  expect_input_error "$want" "$bin" aa --results "$tmp/$name" --claims "$data/claims_example.toml" --spec "$spec" \
+  expect_input_error "$want" "$bin" aa --any-run --results "$tmp/$name" --claims "$data/claims_example.toml" --spec "$spec" \
     --out "$tmp/$name-aa.csv" --repeats 10
-  expect_input_error "$want" "$bin" curves --results "$tmp/$name" --spec "$spec" --out "$tmp/$name-curves" --replicates 10
+  expect_input_error "$want" "$bin" curves --any-run --results "$tmp/$name" --spec "$spec" --out "$tmp/$name-curves" --replicates 10
   [[ ! -e $tmp/$name-curves/S1 ]] || fail "$name: curves wrote a pair"
 }
 # A seed's rows deleted (and the count put right by hand): the hash finds it.

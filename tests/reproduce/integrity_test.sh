@@ -168,11 +168,11 @@ edit_digit partial/S2/rbdae/chunks/0000018-0000019.csv 3
 refused 2 "partial/S2/rbdae/chunks/0000018-0000019.csv: the content does not match its seal" \
   "merge with a damaged last pair" merge --out partial
 [ "$(cat partial/S1/q_tmin0.05/epochs.csv)" = old ] && ok "merge wrote no pair" || fail "merge rewrote the first pair"
-mkdir -p cv && "$BIN" curves --results whole --out cv --replicates 20 --spec "$SPEC" 2>/dev/null || fail "curves"
+mkdir -p cv && "$BIN" curves "${SHORT[@]}" --results whole --out cv --replicates 20 --spec "$SPEC" 2>/dev/null || fail "curves"
 printf 'old\n' >cv/S1/q_tmin0.05/curves.csv
 cp -r whole cvbad && edit_digit cvbad/S2/rbdae/epochs.csv 2
 refused 2 "cvbad/S2/rbdae/epochs.csv: the content does not match its seal" "curves with a damaged last pair" \
-  "$BIN" curves --results cvbad --out cv --replicates 20 --spec "$SPEC"
+  "$BIN" curves "${SHORT[@]}" --results cvbad --out cv --replicates 20 --spec "$SPEC"
 [ "$(cat cv/S1/q_tmin0.05/curves.csv)" = old ] && ok "curves wrote no pair" || fail "curves rewrote the first pair"
 
 if [ "$failures" -ne 0 ]; then

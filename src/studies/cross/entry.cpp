@@ -41,6 +41,7 @@ class Cross final : public Study {
     options.powerReplicates = f.powerReplicates;
     options.threads = f.threads;
     options.mde = false;  // exploratory: the power at the stated alternative is enough
+    options.expected = {spec, {}};  // O6a: the learners' runs as the spec's presets make them
     const auto ev = claims::evaluateClaims(swapped, f.results, options);
     writeFiles(f.out, {{"cross.csv", claims::claimsCsv(ev)}, {"cross.json", claims::claimsJson(ev)}});
   }

@@ -21,7 +21,7 @@ class Game final : public Study {
     return "The repeated coordination game against a switching opponent (W1-W9): rounds.csv, seeds.csv, claims.csv, "
            "manifest.json in --out";
   }
-  unsigned uses() const override { return kUsesPower | kUsesSeeds | kUsesReplace; }
+  unsigned uses() const override { return kUsesPower | kUsesSeeds; }
 
   void run(const RunFlags& f) const override {
     const std::string spec = specOf(f.spec);

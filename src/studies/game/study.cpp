@@ -306,6 +306,7 @@ std::map<std::string, std::string> gameStudyFiles(const GamePlan& plan, const st
   nlohmann::ordered_json m = manifestHead("twofacets game");
   m["command"] = command;
   m["plan"] = plan.path;
+  m["name"] = "game";  // O11a: whose folder this is
   m["game"] = plan.game.name;
   m["root_seed"] = options.rootSeed;
   m["seeds"] = {{"first", seeds.first}, {"last", seeds.last}, {"count", seeds.count()}};

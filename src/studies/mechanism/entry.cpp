@@ -10,6 +10,7 @@
 #include "io/seal.hpp"
 #include "run/plan.hpp"
 #include "studies/entry.hpp"
+#include "studies/manifest.hpp"
 #include "studies/mechanism/plan.hpp"
 #include "studies/mechanism/study.hpp"
 #include "studies/mechanism/tex.hpp"
@@ -52,7 +53,7 @@ class Mechanism final : public Study {
   }
 
   Files tex(const TexFlags& f) const override {
-    const auto t = tex::mechanismTex(readCsvTable(f.study + "/grid.csv"), readCsvTable(f.study + "/pairs.csv"));
+    const auto t = tex::mechanismTex(readStudyTable(f.study, "grid.csv"), readStudyTable(f.study, "pairs.csv"));
     Files files;
     files["mechanism.tex"] = tex::header("Mechanism study", f.study) + t.defs;
     InputsHash inputs;  // gnuplot reads it; the Makefile verifies it first

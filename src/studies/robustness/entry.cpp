@@ -8,6 +8,7 @@
 #include "io/csv_table.hpp"
 #include "io/latex.hpp"
 #include "studies/entry.hpp"
+#include "studies/manifest.hpp"
 #include "studies/robustness/plan.hpp"
 #include "studies/robustness/study.hpp"
 #include "studies/robustness/tex.hpp"
@@ -61,7 +62,7 @@ class Robustness final : public Study {
 
   Files tex(const TexFlags& f) const override {
     return {{"robustness.tex",
-             tex::header("Robustness study", f.study) + tex::robustnessTex(readCsvTable(f.study + "/shares.csv"))}};
+             tex::header("Robustness study", f.study) + tex::robustnessTex(readStudyTable(f.study, "shares.csv"))}};
   }
 };
 

@@ -361,7 +361,8 @@ ScaleResult runScale(const StudyContext& ctx, const ScalePlan& plan, const Gener
   m["sizes"] = sizes;
   m["claims_csv_sha256"] = sha256File(out + "/claims.csv");
   m["bands"] = "epochs and ratios: mean over runs with a 95% t interval; found: share with a 95% Clopper-Pearson interval";
-  writeStudyTables(out, std::move(m), {{"runs.csv", runsCsv(result.runs)}, {"summary.csv", bandsCsv(result.bands)}});
+  writeStudyTables(out, std::move(m), {{"runs.csv", runsCsv(result.runs)}, {"summary.csv", bandsCsv(result.bands)}},
+                   {"claims.csv"});
   return result;
 }
 

@@ -8,14 +8,15 @@
 #include "io/gnuplot.hpp"
 #include "io/latex.hpp"
 #include "io/number.hpp"
+#include "studies/manifest.hpp"
 #include "tex/claims_table.hpp"
 
 namespace twofacets::study {
 
 Files scaleTex(const ScalePlan& plan, const Plan& figures, const std::map<std::string, std::string>& legends,
                const std::string& legendsFile, const std::string& study) {
-  const auto verdicts = twofacets::readCsvTable(study + "/claims.csv");
-  const auto summary = twofacets::readCsvTable(study + "/summary.csv");
+  const auto verdicts = readStudyTable(study, "claims.csv");
+  const auto summary = readStudyTable(study, "summary.csv");
 
   std::string defs, table;
   int reproduced = 0, notReproduced = 0, inconclusive = 0;

@@ -8,6 +8,7 @@
 #include "io/seal.hpp"
 #include "run/plan.hpp"
 #include "studies/entry.hpp"
+#include "studies/manifest.hpp"
 #include "studies/sensitivity/plan.hpp"
 #include "studies/sensitivity/study.hpp"
 #include "studies/sensitivity/tex.hpp"
@@ -64,10 +65,10 @@ class Sensitivity final : public Study {
 
   Files tex(const TexFlags& f) const override {
     Files files;
-    const auto t = tex::sensitivityTex(readCsvTable(f.study + "/readings.csv"), readCsvTable(f.study + "/table.csv"));
+    const auto t = tex::sensitivityTex(readStudyTable(f.study, "readings.csv"), readStudyTable(f.study, "table.csv"));
     files["sensitivity.tex"] = tex::header("Sensitivity study", f.study) + t.defs;
     files["sensitivity-table.tex"] = tex::header("Rows: readings", f.study + "/readings.csv") + t.table;
-    const auto c = tex::confirmTex(readCsvTable(f.study + "/confirm.csv"), readCsvTable(f.study + "/confirm-verdicts.csv"));
+    const auto c = tex::confirmTex(readStudyTable(f.study, "confirm.csv"), readStudyTable(f.study, "confirm-verdicts.csv"));
     files["sensitivity-confirm.tex"] =
         tex::header("Rows: readings confirmed on fresh seeds (Y1a)", f.study + "/confirm.csv") + c.table;
     files["sensitivity.tex"] += c.defs;

@@ -7,6 +7,7 @@
 #include "io/latex.hpp"
 #include "run/plan.hpp"
 #include "studies/entry.hpp"
+#include "studies/manifest.hpp"
 #include "studies/stochastic/plan.hpp"
 #include "studies/stochastic/study.hpp"
 #include "studies/stochastic/tex.hpp"
@@ -41,8 +42,8 @@ class Stochastic final : public Study {
   }
 
   Files tex(const TexFlags& f) const override {
-    const auto t = tex::stochasticTex(readCsvTable(f.study + "/table.csv"), readCsvTable(f.study + "/verdicts.csv"),
-                                      readCsvTable(f.study + "/alarms.csv"));
+    const auto t = tex::stochasticTex(readStudyTable(f.study, "table.csv"), readStudyTable(f.study, "verdicts.csv"),
+                                      readStudyTable(f.study, "alarms.csv"));
     Files files;
     files["stochastic.tex"] = tex::header("Stochastic mazes", f.study) + t.defs;
     files["stochastic-verdicts.tex"] = tex::header("Rows: verdicts at each slip", f.study + "/verdicts.csv") + t.verdicts;

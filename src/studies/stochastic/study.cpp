@@ -97,6 +97,13 @@ SlipPoint runSlipPoint(const StudyContext& ctx, const StochasticPlan& plan, cons
   p.extraInputs = {{"stochastic", kVersion},
                    {"quiet", std::to_string(plan.quiet.first) + "-" + std::to_string(plan.quiet.last)},
                    {"claims_bootstrap", std::to_string(plan.bootstrap)}};
+  // O11a: what else of the plan changes the point's files: its alarm pairs (alarms.csv) and its
+  // figure agents (curves.csv), in the plan's order.
+  std::string alarmPairs, figureAgents;
+  for (const auto& a : plan.alarms) alarmPairs += (alarmPairs.empty() ? "" : " ") + a.agent + "/" + a.twin;
+  for (const auto& a : plan.figureAgents) figureAgents += (figureAgents.empty() ? "" : " ") + a;
+  p.extraInputs.emplace_back("alarms", alarmPairs);
+  p.extraInputs.emplace_back("figure_agents", figureAgents);
   p.runPair = [&](const PlanPair& pair, const RunConfig& config, const Scenario& scenario, SeedRange seeds, int threads,
                   const ProgressFn& progress) {
     auto results = runSeeds(scenario, config.agent, config.rootSeed, seeds, threads, progress);

@@ -47,7 +47,8 @@ class Textbook final : public Study {
       std::vector<textbook::TextbookCurve> curves;
       std::vector<std::string> hashes;
       for (const auto& agent : plan.agents) {
-        const auto table = twofacets::readStepTable(twofacets::stepsPath(f.results, scenario.name, agent), scenario.name, agent);
+        const auto table = twofacets::readStepTable(twofacets::stepsPath(f.results, scenario.name, agent), scenario.name,
+                                                       agent, {specOf(f.spec), {}});  // O6a
         if (table.steps != scenario.budget)
           throw InputError(table.path + ": " + std::to_string(table.steps) + " steps, the scenario's budget is " +
                            std::to_string(scenario.budget) + " (run with another spec?)");

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "io/files.hpp"
 #include "io/json_seal.hpp"
+#include "io/manifest.hpp"
 #include "io/seal.hpp"
 #include "io/staged_files.hpp"
 #include "run/steps_table.hpp"
@@ -17,6 +18,20 @@
 namespace twofacets {
 namespace fs = std::filesystem;
 namespace {
+
+// O11a: every point a study's manifest records holds the inputs it records for it (not a point
+// of another run of the study copied in).
+void verifyPoints(const fs::path& study, const std::string& manifest, const nlohmann::ordered_json& points) {
+  for (const auto& [rel, sha] : points.items()) {
+    const std::string path = (study / rel / "manifest.json").string();
+    const auto text = readFileIfPresent(path);
+    if (!text) throw InputError(path + ": missing: " + manifest + " records the point " + rel);
+    const auto m = unsealJson(*text, path);
+    if (!m.contains("inputs") || !sha.is_string() || pointInputsSha256(m.at("inputs")) != sha.get<std::string>())
+      throw InputError(path + ": a point made with other inputs than " + manifest +
+                       " records for it (a point of another run of the study?; spec/algorithms.md O11a)");
+  }
+}
 
 void verifyFile(const fs::path& p, VerifySummary& s) {
   const std::string path = p.string();
@@ -44,8 +59,10 @@ void verifyFile(const fs::path& p, VerifySummary& s) {
       ++s.resultPairs;
     }
   } else if (ext == ".json") {
-    (void)unsealJson(readFileText(path), path);
+    const auto m = unsealJson(readFileText(path), path);
     ++s.jsonFiles;
+    if (p.filename() == "manifest.json" && m.is_object() && m.contains("point_inputs") && m.at("point_inputs").is_object())
+      verifyPoints(p.parent_path(), path, m.at("point_inputs"));
   } else {
     throw InputError(path + ": not a file the suite seals (.csv or .json)");
   }

@@ -14,9 +14,14 @@ struct VerifySummary {
 };
 
 // A file: a .csv must carry an intact seal, a .json must be a sealed document; an epochs.csv is
-// also checked against its manifest.json. A folder: every such file under it (names starting
-// with '.' are the suite's locks and staging folders, and are skipped). Throws InputError naming
-// the first file that fails and why; a path that is neither is an InputError too.
+// also checked against its manifest.json, and a study's manifest.json against the inputs of the
+// points it records (O11a). A folder: every such file under it (names starting with '.' are the
+// suite's locks and staging folders, and are skipped), and every sweep folder (sweep.json) as
+// merge checks it (O6a: each pair's parameters those sweep.json records, its chunks whole and
+// sealed with them). For both, a commit left half done in the path or the three folders above
+// it (O8). What it cannot check is the identity a reader expects from its own spec (O6a): verify
+// has none. Throws InputError naming the first file that fails and why; a path that is neither
+// is an InputError too.
 VerifySummary verifyPath(const std::string& path);
 
 }  // namespace twofacets

@@ -210,6 +210,12 @@ FolderLock lockStudyFolder(const std::string& out) {
 void writeStudyTables(const std::string& out, ordered_json manifest,
                       const std::vector<std::pair<std::string, std::string>>& tables,
                       const std::vector<std::string>& written) {
+  if (manifest.contains("point_inputs")) {  // O11a: by folder relative to OUT, where `verify` finds them
+    ordered_json points = ordered_json::object();
+    for (const auto& [folder, sha] : manifest.at("point_inputs").items())
+      points[fs::path(folder).lexically_relative(out).generic_string()] = sha;
+    manifest["point_inputs"] = points;
+  }
   const std::string inputs = studyInputs(manifest);
   StagedFiles staged(out);
   ordered_json outputs = ordered_json::object();
@@ -248,8 +254,10 @@ CsvTable readStudyTable(const std::string& folder, const std::string& name) {
 
 std::string studyInputs(const ordered_json& manifest) {
   ordered_json m = manifest;
-  // "name" (O11a) says whose folder it is; the description in "study" already counts.
-  for (const char* key : {"tool", "version", "git_commit", "command", "threads", "outputs", "inputs_sha256", "name"})
+  // "name" (O11a) says whose folder it is, the description in "study" already counts; "point_inputs"
+  // (O11a) follow from the plan, seeds and files the manifest records.
+  for (const char* key : {"tool", "version", "git_commit", "command", "threads", "outputs", "inputs_sha256", "name",
+                          "point_inputs"})
     m.erase(key);
   InputsHash h;
   h.add("format", "twofacets study v1").add("manifest", m.dump());
@@ -267,6 +275,10 @@ ordered_json studyManifest(const StudyContext& ctx, const std::string& study, co
   m["seeds"] = {{"first", ctx.seeds.first}, {"last", ctx.seeds.last}, {"count", ctx.seeds.count()}};
   m["root_seed"] = ctx.rootSeed;
   m["power_replicates"] = ctx.powerReplicates;
+  // Every point met so far, by folder; writeStudyTables makes the folders relative to OUT.
+  ordered_json points = ordered_json::object();
+  for (const auto& [folder, sha] : *ctx.points) points[folder] = sha;
+  m["point_inputs"] = points;
   return m;
 }
 
@@ -330,6 +342,7 @@ PointOutcome ensurePoint(const StudyContext& ctx, const PointSpec& point, const 
   for (const auto& p : pairs) planPairs.push_back(p.pair);
   requirePairsOfClaims(point.claims, planPairs, ctx.plan.file);
   const ordered_json inputs = inputsJson(ctx, point, pairs);
+  (*ctx.points)[point.folder] = pointInputsSha256(inputs);
   const std::string csvPath = point.folder + "/claims.csv";
   // O11: numbered whether or not it is complete, so that every shard numbers alike.
   StudyShard* shard = ctx.shard.get();

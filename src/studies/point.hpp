@@ -6,6 +6,7 @@
 // FOLDER/manifest.json. No epochs.csv is written: a point's results live only in memory.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -31,6 +32,10 @@ struct StudyContext {
   std::vector<std::string> argv;    // recorded in manifests, not compared (without --shard, O11)
   std::string study;                // the study's name (its command), recorded in its manifest (O11a)
   bool replace = false;             // --replace: a complete point of other inputs is computed again (O11a)
+  // O11a: the SHA-256 of the inputs of every point the study met, by folder (copies of the
+  // context share it); the study's manifest records them under "point_inputs", and `verify` compares
+  // each point's manifest with its record.
+  std::shared_ptr<std::map<std::string, std::string>> points = std::make_shared<std::map<std::string, std::string>>();
   std::shared_ptr<StudyShard> shard;  // null: the whole study (and its tables) in this process
 };
 

@@ -7,7 +7,8 @@ Taken out: the seal of a CSV (a `# twofacets-seal ...` last line, or since the p
 NAME.csv.seal file beside it: it hashes the lines kept); the machine's paths (the source tree, the results and report folders,
 written as SRC, RESULTS, REPORT); and in JSON the keys that record the build and the command
 rather than the result (git_commit, version, command, threads, seal, and the hashes of files
-and inputs, which cover those). Left out: the PDFs and pdflatex's logs, the package versions,
+and inputs, which cover those: inputs_sha256, a study's point_inputs, whose hashed inputs name
+files by their machine's paths). Left out: the PDFs and pdflatex's logs, the package versions,
 the provenance section (the commit, the date, the command line), lock files.
 
 Usage: fingerprint.py SOURCE RESULTS REPORT > list     (lines "sha256  relative-path")
@@ -21,7 +22,7 @@ import sys
 SKIP_SUFFIXES = ('.pdf', '.aux', '.log', '.out', '.toc', '.lock', '.seal')
 SKIP_NAMES = {'versions.txt', 'provenance.tex', 'provenance-runs.tex', 'provenance-commands.tex',
               'provenance-versions.tex'}
-JSON_DROP = {'git_commit', 'version', 'command', 'threads', 'seal', 'outputs', 'inputs_sha256'}
+JSON_DROP = {'git_commit', 'version', 'command', 'threads', 'seal', 'outputs', 'inputs_sha256', 'point_inputs'}
 
 
 def normal_paths(text, roots):

@@ -3,7 +3,8 @@
 # refuses a file that is intact but not the one it expects, with exit 2 and one line naming the
 # file and the difference, and `verify` refuses what the readers refuse. The hostile user's cases:
 #  (a) a stochastic point made by a plan with other alarm pairs or figure agents is not adopted
-#      by the real plan's rerun or finishing pass;
+#      by the real plan's rerun or finishing pass, and `verify` refuses a point of another run
+#      copied into a finished study;
 #  (b) `stochastic tex`, `mechanism tex`, `scale tex` refuse a table copied from another run;
 #  (c) `claims`, `aa`, `curves`, `cross run`, `textbook run` refuse a pair folder run with --set
 #      or another root seed under the preset's name;
@@ -154,6 +155,11 @@ for t in table verdicts alarms; do
     "$BIN" stochastic tex --study stx --out gen
 done
 "$BIN" stochastic tex --study st-real --out gen >/dev/null 2>err.txt && ok "(b) stochastic tex reads its own run" || fail "(b) tex: $(cat err.txt)"
+# (a) verify: a point of another run copied into a finished study is not the one its manifest records.
+"$BIN" verify st-real >/dev/null 2>err.txt && ok "(a) verify: the study is intact" || fail "(a) verify st-real: $(cat err.txt)"
+rm -rf stp && cp -r st-real stp && rm -r stp/p0 && cp -r st-other/p0 stp/p0
+expect_error '^twofacets: stp/p0/manifest.json: a point made with other inputs than stp/manifest.json records' \
+  "(a) verify refuses a point of another run in a finished study" "$BIN" verify stp
 # The tiny mechanism grid, its probe on 2 seeds (the spec's 200 epochs: its windows are 41-200).
 sed "s/^seeds = 3$/seeds = 2/" "$DATA/plans/tiny_mechanism.toml" >mech.toml
 STUDY_FULL=(--figures fig.toml --claims claims.toml --spec "$SPEC" --power-replicates 10 --threads 1)

@@ -29,8 +29,8 @@ if make -s -C "$src" -f Makefile.paper card "${args[@]}" >"$tmp/noagent.log" 2>&
 grep -q "card: give the agent's command" "$tmp/noagent.log" || fail "card without AGENT: $(cat "$tmp/noagent.log")"
 
 # The main job's runs and claims first: the card must reuse them.
-make -s -C "$src" -f Makefile.paper claims curves "${args[@]}" >"$tmp/main.log" 2>&1 \
-  || { tail -30 "$tmp/main.log" >&2; fail "make claims curves failed"; }
+make -s -C "$src" -f Makefile.paper claims curves textbook "${args[@]}" >"$tmp/main.log" 2>&1 \
+  || { tail -30 "$tmp/main.log" >&2; fail "make claims curves textbook failed"; }
 before=$(stat -c %Y "$tmp/results/S1/rbe/epochs.csv" "$tmp/results/claims.csv" "$tmp/results/curves/S1/rbe/curves.csv")
 "$python" "$src/tests/report/fingerprint.py" "$src" "$tmp/results" "$tmp/report" > "$tmp/main.sha256"
 sleep 1
@@ -40,7 +40,7 @@ after=$(stat -c %Y "$tmp/results/S1/rbe/epochs.csv" "$tmp/results/claims.csv" "$
 [ "$before" = "$after" ] || fail "the card ran the main job's runs, claims or curves again"
 # The card's own files: the agent's runs and curves, its folder under results/card, gen/card.
 "$python" "$src/tests/report/fingerprint.py" "$src" "$tmp/results" "$tmp/report" |
-  grep -Ev '  (results/(curves/)?S[12]/boltzmann_q/|results/card/|gen/card/)' > "$tmp/after.sha256"
+  grep -Ev '  (results/(curves/)?[^/]+/boltzmann_q/|results/card/|gen/card/)' > "$tmp/after.sha256"
 "$python" "$src/tests/report/fingerprint.py" --diff "$tmp/main.sha256" "$tmp/after.sha256" > "$tmp/fingerprint.diff" ||
   fail "the card changed the main job's files: $(head -5 "$tmp/fingerprint.diff" | tr '\n' ' ')"
 make -q -C "$src" -f Makefile.paper card AGENT="$agent" "${args[@]}" || fail "card is not up to date after it was made"
@@ -66,6 +66,37 @@ for p in $panels; do
   grep -qF 'boltzmann\_q' "$tmp/report/gen/card/fig/$p.tex" || fail "panel $p has no curve of the agent"
   [ -s "$tmp/report/gen/card/fig/$p.tex.$(( $(wc -w <<<"$(sed -n "s/^TF_PANEL_PAIRS.$p := //p" "$tmp/report/gen/plan.mk")") + 1 )).dat" ] ||
     fail "panel $p: the agent's rows were not drawn"
+done
+
+# The textbook mazes: every panel of the redrawn Figures 8.4 and 8.5, with the agent's curve
+# (its rows in the panel's last table, from its own steps.csv on the textbook's test seeds).
+pictures=$(sed -n 's/^TB_PICTURES := //p' "$tmp/report/gen/textbook.mk")
+[ -n "$pictures" ] || fail "no textbook pictures in textbook.mk"
+for s in blocking shortcut; do
+  [ -s "$tmp/results/$s/boltzmann_q/steps.csv" ] || fail "the agent did not play $s"
+done
+"$python" - "$tmp/results" <<'PY' || fail "the agent's textbook curves"
+import csv, sys
+r = sys.argv[1]
+for s, budget in (("blocking", 3000), ("shortcut", 6000)):
+    rows = list(csv.DictReader(open(f"{r}/card/boltzmann_q/textbook/{s}.csv")))
+    assert {x["agent"] for x in rows} == {"boltzmann_q"}, f"{s}: agents {set(x['agent'] for x in rows)}"
+    assert rows[-1]["step"] == str(budget) and (rows[0]["first_seed"], rows[0]["last_seed"]) == ("0", "9"), rows[-1]
+    # The mean at the budget is the mean over seeds of the agent's steps.csv at its last step.
+    goals = {}
+    for x in csv.DictReader(open(f"{r}/{s}/boltzmann_q/steps.csv")):
+        if int(x["step"]) == budget:
+            goals[x["seed"]] = float(x["cumulative_reward"])
+    assert len(goals) == 10, f"{s}: {len(goals)} seeds at step {budget}"
+    mean = sum(goals.values()) / len(goals)
+    assert abs(float(rows[-1]["mean"]) - mean) <= 1e-9 * max(1, mean), f"{s}: mean {rows[-1]['mean']}, steps.csv {mean}"
+PY
+for p in $pictures; do
+  grep -qF "Panel $p of the redrawn textbook figures" "$tmp/flat.txt" || fail "no caption for textbook panel $p"
+  grep -qF "card/fig/$p.tex" "$tmp/buildlog.txt" || fail "pdflatex did not read textbook panel $p"
+  n=$(( $(sed -n 's/^n = //p' "$tmp/report/gen/fig/$p.gp") + 1 ))
+  [ -s "$tmp/report/gen/card/fig/$p.tex.$n.dat" ] || fail "textbook panel $p: the agent's rows were not drawn"
+  grep -qF 'boltzmann\_q' "$tmp/report/gen/card/fig/$p.tex" || fail "textbook panel $p has no curve of the agent"
 done
 
 # The claims table: every substituted claim's row, and the counts sentence equal to the CSV's.

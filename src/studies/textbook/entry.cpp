@@ -33,6 +33,11 @@ class Textbook final : public Study {
            "plan's pairs, which `twofacets run` makes, and the report's section";
   }
   unsigned uses() const override { return kUsesResults | kUsesPlanStep; }
+  std::vector<StudyOption> options() const override {
+    return {{"--agent",
+             "Instead of the plan's agents: the curves of this one agent's runs, RESULTS/<scenario>/NAME/steps.csv "
+             "(an external agent's, for the report card, reproduce/make/card.mk)"}};
+  }
 
   Files plan(const TexFlags& f) const override {
     const auto plan = textbook::loadTextbookPlan(f.plan, specOf(f.spec));
@@ -41,7 +46,11 @@ class Textbook final : public Study {
 
   void run(const RunFlags& f) const override {
     if (f.results.empty()) throw InputError("--results: the textbook study reads the steps.csv of its pairs from it");
-    const auto plan = textbook::loadTextbookPlan(f.plan, specOf(f.spec));
+    auto plan = textbook::loadTextbookPlan(f.plan, specOf(f.spec));
+    if (const auto agent = f.options.find("--agent"); agent != f.options.end()) {
+      if (!isFileNameSafe(agent->second)) throw InputError("--agent '" + agent->second + "': not an agent's name (spec/algorithms.md R1)");
+      plan.agents = {agent->second};  // the curves file then names it alone (curvesInputs)
+    }
     Files files;
     for (const auto& scenario : plan.scenarios) {
       std::vector<textbook::TextbookCurve> curves;

@@ -20,9 +20,24 @@ std::string shown(const nlohmann::ordered_json& v) {
 }
 
 // O6a: the first difference between what the manifest records and the run the reader expects.
+// An external agent's run (P6) is expected with the scenario, root seed and discount the
+// reader's spec and --set resolve, as `run --agent-cmd` resolves them, and with the program the
+// manifest records: a reader cannot know the agent's file, but the rest of the run it can.
+RunConfig expectedConfig(const nlohmann::ordered_json& m, const std::string& scenario, const std::string& agent,
+                         const ExpectedRuns& expected) {
+  if (!m.contains("external_agent")) return resolveRun(expected.specDir, scenario, agent, expected.sets);
+  RunConfig c = resolveRunWith(expected.specDir, scenario, baseAgentLayer(expected.specDir, agent), expected.sets);
+  c.agentLayer.settings = c.agentLayer.settings.only({"learning.gamma"});
+  const auto& x = m.at("external_agent");
+  c.external = ExternalAgentInfo{x.value("command", std::string()), x.value("identity", std::string()),
+                                 x.value("file", std::string()), x.value("file_sha256", std::string()),
+                                 x.value("protocol", 0)};
+  return c;
+}
+
 void requireExpectedRun(const std::string& path, const nlohmann::ordered_json& m, const std::string& scenario,
                         const std::string& agent, const ExpectedRuns& expected) {
-  const RunConfig want = resolveRun(expected.specDir, scenario, agent, expected.sets);
+  const RunConfig want = expectedConfig(m, scenario, agent, expected);
   const std::string wantSha = runParamsSha256(want);
   if (m.at("params_sha256").get<std::string>() == wantSha) return;
   const auto doc = manifestDocument(want, SeedRange{0, 0}, 1, {});

@@ -22,7 +22,7 @@ for s in S1 S2; do
     "$bin" run --scenario $s --agent $a --seeds 0-2 "${cap[@]}" --out "$r/$s/$a" --threads 2 || fail "run $s $a"
   done
 done
-"$bin" claims --results "$r" --family paper --out "$r/claims.csv" --power-replicates 50 --threads 2 || fail "claims"
+"$bin" claims --results "$r" "${cap[@]}" --family paper --out "$r/claims.csv" --power-replicates 50 --threads 2 || fail "claims"
 
 plan=$spec/../reproduce/cross.toml
 cross() { "$bin" cross run --plan "$plan" --results "$r" --power-replicates 50 --agent-cmd "$agent" "$@"; }
@@ -64,6 +64,14 @@ cross "${cap[@]}" --out "$r/cross" --threads 2 >"$tmp/first.stdout" 2>"$tmp/firs
 [ ! -e "$r/crosstex/cross-table.tex" ] || fail "cross tex wrote the textbook comparison's table for the agent's folder"
 grep -q "boltzmann_q on S1, seeds 0-2: played into" "$tmp/first.err" || fail "S1 not played: $(cat "$tmp/first.err")"
 "$bin" verify "$r/S1/boltzmann_q" "$r/S2/boltzmann_q" "$r/cross" >/dev/null || fail "the agent's runs or verdicts do not verify"
+# O6a for an external agent's runs: expected with the reader's scenario, root seed and --set, the
+# program as its manifest records it; read without the cap they were made with, refused.
+view=$tmp/view && mkdir -p "$view/S1" && ln -s "$r/S1/boltzmann_q" "$view/S1/boltzmann_q"
+"$bin" curves --results "$view" "${cap[@]}" --out "$tmp/curves-ok" --replicates 10 >/dev/null 2>"$tmp/curves.err" ||
+  fail "curves on the agent's runs: $(cat "$tmp/curves.err")"
+"$bin" curves --results "$view" --out "$tmp/curves-no" --replicates 10 >/dev/null 2>"$tmp/curves.err"
+[ $? -eq 2 ] && grep -q "boltzmann_q/epochs.csv: made with epoch.cap=300, expected 5000" "$tmp/curves.err" &&
+  [ "$(wc -l <"$tmp/curves.err")" -eq 1 ] || fail "curves without the runs' --set: $(cat "$tmp/curves.err")"
 # The rows, and every threshold claim on a window mean with the agent: its effect is the
 # location (mean or median, the claim's estimand) of the agent's per-seed window means, computed
 # here from its epochs.csv, minus the threshold; at least one with seeds that differ.

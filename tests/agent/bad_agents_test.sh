@@ -62,11 +62,12 @@ expect 2 "seed 0, epoch 3, its report at the end of the epoch: 'values' has 3 nu
   "${short[@]}" --agent-cmd "$bad values 0 3 report"
 expect 2 "seed 0, epoch 1, step 4: a line longer than 1048576 bytes: '\{\"action\": \"xxx.*\.\.\.' \(1048576 bytes\)" megabytes -- \
   "${short[@]}" --agent-cmd "$bad megabytes 0 1 4"
-# (3 s, not less: the handshake waits as long, and Python takes a while to start on a busy machine.)
+# (10 s, not less: the handshake waits as long, and Python took more than 3 s to start on a
+# machine running two other Python agents and a build.)
 start=$(date +%s)
-expect 2 "seed 1, epoch 1, step 3: no answer within 3 s \(--agent-timeout; the agent's stderr is in .*\)$" silent -- \
-  "${short[@]}" --agent-cmd "$bad silent 1 1 3" --agent-timeout 3
-[ $(($(date +%s) - start)) -lt 30 ] || fail "silent: the timeout of 3 s took more than 30 s"
+expect 2 "seed 1, epoch 1, step 3: no answer within 10 s \(--agent-timeout; the agent's stderr is in .*\)$" silent -- \
+  "${short[@]}" --agent-cmd "$bad silent 1 1 3" --agent-timeout 10
+[ $(($(date +%s) - start)) -lt 40 ] || fail "silent: the timeout of 10 s took more than 40 s"
 
 # The same with two threads: the run still stops with one line, whichever seed fails first.
 expect 2 "seed 1, epoch 1, step 2: the action 7 is not from 0 to 3" threads -- \

@@ -138,8 +138,11 @@ ClaimsTex claimsTexFrom(const claims::ClaimsFile& claims, const CsvTable& verdic
     // alternative stands in for it (spec/claims.md).
     const std::string paper = number(verdicts.number(r, "paper_effect")) + (c.paperEffect ? "" : "$^\\dagger$");
     const std::string informative = informativeWords(verdicts.where(r), verdicts.text(r, "informative"));
-    if (informative == "yes") ++informativeCount;
-    if (informative == "no") ++uninformativeCount;
+    // The report's sentence counts among the claims not reproduced (below the margin or contradicted).
+    if (claims::threeWayClass(verdict) == "not_reproduced") {
+      if (informative == "yes") ++informativeCount;
+      if (informative == "no") ++uninformativeCount;
+    }
     out.defs += define("verdict", c.id, verdictWords(verdict));
     out.defs += define("effect", c.id, effect + " " + interval);
     out.defs += define("padj", c.id, p);
